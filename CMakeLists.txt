@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(tumbler VERSION 0.1.0 LANGUAGES C CXX)
+
+# Size segregation in a rotating spherical tumbler: DEM (dem/), reduced 1-D model (reduced/),
+# verification cases (verify/), unit and property tests (tests/), one front end (app/tumbler).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(TUMBLER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TUMBLER_TESTS "Build the unit, property and verification tests" ON)
+
+# Warnings for our own targets only (imported targets keep their own flags).
+add_library(tumbler_warnings INTERFACE)
+target_compile_options(tumbler_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion)
+if(TUMBLER_SANITIZE)
+  target_compile_options(tumbler_warnings INTERFACE -fsanitize=address,undefined
+    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(tumbler_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+set(HDF5_PREFER_PARALLEL FALSE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PNG REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# Build provenance recorded in every output (git revision, flags).
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TUMBLER_GIT_REVISION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TUMBLER_GIT_REVISION)
+  set(TUMBLER_GIT_REVISION "unknown")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(TumblerTesting)
+
+add_subdirectory(dem)
+add_subdirectory(reduced)
+add_subdirectory(verify)
+add_subdirectory(app)
+
+if(TUMBLER_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  add_subdirectory(tests)
+endif()

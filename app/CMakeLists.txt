@@ -1,0 +1,9 @@
+add_executable(tumbler
+  main.cpp
+  cmd_collide.cpp
+  cmd_verify.cpp
+  cmd_predict.cpp
+)
+target_link_libraries(tumbler PRIVATE dem reduced verify CLI11::CLI11 tumbler_warnings)
+target_compile_definitions(tumbler PRIVATE
+  TUMBLER_GIT_REVISION="${TUMBLER_GIT_REVISION}")

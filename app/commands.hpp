@@ -1,0 +1,14 @@
+// Subcommands of the `tumbler` front end. Each file app/cmd_*.cpp registers one.
+#pragma once
+
+namespace CLI { class App; }
+
+namespace app {
+// Exit status a subcommand asks for (non-zero on a failed verification, say).
+int& exit_code();
+
+void add_collide_command(CLI::App& root);
+void add_verify_command(CLI::App& root);
+void add_predict_command(CLI::App& root);   // reduced model (app/cmd_predict.cpp)
+void add_phase_command(CLI::App& root);     // reduced model phase diagram (app/cmd_predict.cpp)
+}  // namespace app

@@ -1,0 +1,30 @@
+// The `tumbler` front end: one binary, one subcommand per job.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+
+int& app::exit_code() {
+  static int code = 0;
+  return code;
+}
+
+int main(int argc, char** argv) {
+  CLI::App root{"tumbler: size segregation in a rotating spherical tumbler (DEM + reduced model)"};
+  root.require_subcommand(1);
+  app::add_collide_command(root);
+  app::add_verify_command(root);
+  app::add_predict_command(root);
+  app::add_phase_command(root);
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return root.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "tumbler: error: " << e.what() << "\n";
+    return 2;
+  }
+  return app::exit_code();
+}

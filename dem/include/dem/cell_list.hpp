@@ -1,0 +1,30 @@
+// O(N) neighbour search on a uniform grid of cells at least one interaction range wide.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dem/particles.hpp"
+
+namespace dem {
+
+struct Pair {
+  std::uint32_t i, j;  // i < j
+  friend bool operator==(const Pair&, const Pair&) = default;
+  friend auto operator<=>(const Pair&, const Pair&) = default;
+};
+
+class CellList {
+ public:
+  // All pairs with |r_i − r_j| < r_i + r_j + skin, each once with i < j, in a canonical order
+  // (sorted), so the force sum has the same order whatever the cell layout.
+  void find_pairs(const Particles& p, double skin, std::vector<Pair>& out);
+
+ private:
+  std::vector<std::uint32_t> cell_of_, start_, order_;
+};
+
+// The same pairs by the O(N²) search, for testing the cell list.
+std::vector<Pair> find_pairs_brute_force(const Particles& p, double skin);
+
+}  // namespace dem

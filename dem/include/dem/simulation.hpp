@@ -1,0 +1,105 @@
+// A DEM system: particles, walls, the contact law and the velocity Verlet integrator.
+//
+// One step: half kick (v, ω), drift (x), neighbour list refreshed if any particle moved more than
+// half the skin, forces at the new positions and half-step velocities, half kick. Contact
+// histories are stored beside the neighbour list and carried across rebuilds by pair identity.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dem/cell_list.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/particles.hpp"
+#include "dem/walls.hpp"
+
+namespace dem {
+
+// What one contact evaluation saw; handed to an observer (verification, diagnostics).
+struct ContactSample {
+  bool wall = false;       // j is a wall index when true
+  std::uint32_t i = 0, j = 0;
+  Vec3 normal;             // from j (or the wall) to i
+  double overlap = 0.0;
+  Vec3 velocity;           // contact-point velocity of i relative to j (or the wall)
+  double m_eff = 0.0;
+  double normal_force = 0.0;  // signed
+  Vec3 force;                 // on i
+  Vec3 tangential_force;
+};
+
+class ContactObserver {
+ public:
+  virtual ~ContactObserver() = default;
+  virtual void on_contact(const ContactSample& s) = 0;
+};
+
+struct SimulationSettings {
+  double dt = 2e-6;                 // time step [s]
+  Vec3 gravity{0.0, 0.0, -9.81};    // [m/s²]
+  double friction = 0.7;            // μ between particles (walls carry their own)
+  double skin = 2e-4;               // neighbour-list skin [m]
+};
+
+class Simulation {
+ public:
+  // Throws std::invalid_argument if dt exceeds the law's stable bound (named in the message).
+  Simulation(Particles particles, const ContactParameters& contact, SimulationSettings settings);
+
+  std::size_t add_wall(const Wall& w);
+  Wall& wall(std::size_t k) { return walls_[k]; }
+  const std::vector<Wall>& walls() const { return walls_; }
+
+  void set_observer(ContactObserver* o) { observer_ = o; }
+  void step();
+  void run(std::uint64_t steps) { for (std::uint64_t s = 0; s < steps; ++s) step(); }
+
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  const ContactLaw& law() const { return law_; }
+  const SimulationSettings& settings() const { return s_; }
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  std::uint64_t rebuilds() const { return rebuilds_; }
+
+  // Energies at the current step [J]: kinetic (incl. rotation), gravitational (relative to
+  // z = 0 along −gravity), elastic (normal ½k_nδ² and tangential ½k_s|ζ|² springs).
+  double kinetic_energy() const { return p_.kinetic_energy(); }
+  double potential_energy() const;
+  double elastic_energy() const { return elastic_; }
+  double mechanical_energy() const { return kinetic_energy() + potential_energy() + elastic_; }
+  std::size_t contact_count() const { return contacts_; }
+  double max_overlap() const { return max_overlap_; }  // largest δ/(r_i + r_j) this step
+
+  // Forces for the current state (done at construction; call again after editing particles).
+  void compute_forces();
+
+ private:
+  struct WallCandidate {
+    std::uint32_t wall, i;
+    Vec3 history;
+  };
+  void rebuild();
+  bool needs_rebuild() const;
+  void kick(double half_dt);
+
+  Particles p_;
+  ContactLaw law_;
+  SimulationSettings s_;
+  std::vector<Wall> walls_;
+  ContactObserver* observer_ = nullptr;
+
+  CellList cells_;
+  std::vector<Pair> pairs_;
+  std::vector<Vec3> pair_history_;
+  std::vector<WallCandidate> wall_candidates_;
+  std::vector<double> x0_, y0_, z0_;  // positions at the last rebuild
+  std::vector<Pair> scratch_pairs_;
+
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0, rebuilds_ = 0;
+  double elastic_ = 0.0, max_overlap_ = 0.0;
+  std::size_t contacts_ = 0;
+};
+
+}  // namespace dem

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the project builds and tests with. Idempotent: packages already
+# present are left alone, so a second run does nothing but check. Works as root or through sudo.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev libsundials-dev libgsl-dev libhdf5-dev hdf5-tools
+  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+  libtomlplusplus-dev libcli11-dev libpng-dev gnuplot-nox
+)
+# The peer codes are only needed for the side-by-side benchmarks: `setup.sh --peers`.
+if [[ "${1:-}" == "--peers" ]]; then packages+=(lammps openmpi-bin); fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+if [[ $(id -u) -ne 0 ]]; then
+  command -v sudo >/dev/null || { echo "setup: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo="sudo"
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
