@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "verify_reduced.hpp"
 #include "verify/contact_cases.hpp"
 
 namespace app {
@@ -34,7 +35,10 @@ void add_verify_command(CLI::App& root) {
     for (const auto& f : o->faults) dem::inject_fault(opt.faults, f);
     opt.phases = o->phases;
     if (o->convergence) {
-      verify::print_convergence(std::cout, verify::convergence_study(0.87, o->phases, opt.faults), 0.87);
+      for (double e : {0.87, 1.0}) {
+        verify::print_convergence(std::cout, verify::convergence_study(e, o->phases, opt.faults), e);
+        std::cout << "\n";
+      }
       return;
     }
     const auto report = verify::run_contact_cases(opt);
@@ -42,6 +46,7 @@ void add_verify_command(CLI::App& root) {
     else report.print_table(std::cout);
     if (report.failures() > 0) exit_code() = 1;
   });
+  add_verify_reduced(*verify_cmd);
 }
 
 }  // namespace app

@@ -20,7 +20,8 @@ function(tumbler_gtest name)
 endfunction()
 
 # tumbler_cli_test(NAME ARGS ... [LABEL verify] [TIMEOUT 300] [WILL_FAIL])
-# Runs the front end; WILL_FAIL marks an injected-fault run that must exit non-zero.
+# Runs the front end. WILL_FAIL marks an injected-fault run: it passes only if the suite ran to
+# its end and reported at least one failed check (a crash does not count as catching the fault).
 function(tumbler_cli_test name)
   cmake_parse_arguments(T "WILL_FAIL" "LABEL;TIMEOUT" "ARGS" ${ARGN})
   if(NOT T_LABEL)
@@ -32,6 +33,7 @@ function(tumbler_cli_test name)
   add_test(NAME ${name} COMMAND tumbler ${T_ARGS})
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT})
   if(T_WILL_FAIL)
-    set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+    set_tests_properties(${name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "[0-9]+ passed, [1-9][0-9]* failed")
   endif()
 endfunction()

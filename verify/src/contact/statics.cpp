@@ -34,13 +34,12 @@ InclineRun incline(double theta, double mu, const dem::Faults& faults, double se
   dem::Simulation sim(std::move(p), cp, s);
   sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, mu});
   const long steps = static_cast<long>(seconds / s.dt);
-  double st = 0, sv = 0, stt = 0, stv = 0;
-  long n = 0;
+  double st = 0, sv = 0, stt = 0, stv = 0, n = 0;
   for (long k = 0; k < steps; ++k) {
     sim.step();
     if (k < steps / 5) continue;  // let the tangential spring's start-up oscillation pass
     const double t = sim.time(), v = sim.particles().vy[0];
-    st += t; sv += v; stt += t * t; stv += t * v; ++n;
+    st += t; sv += v; stt += t * t; stv += t * v; n += 1;
   }
   const double a = (n * stv - st * sv) / (n * stt - st * st);
   return {a, rad - sim.particles().z[0]};

@@ -1,0 +1,102 @@
+// The integrator and the bookkeeping around the contact law: histories across neighbour-list
+// rebuilds and after contacts open, fixed particles, the measured order of velocity Verlet.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem/simulation.hpp"
+
+using dem::Vec3;
+
+namespace {
+
+// A sticky oblique impact of a spinning sphere on a flat wall and on a second sphere.
+dem::Simulation oblique_scene(double skin) {
+  dem::Particles p;
+  p.add({0, 0, 1.0008e-3}, 1e-3, 1308.0);
+  p.set_velocity(0, {0.0, 0.3, -0.2});
+  p.set_spin(0, {40.0, 10.0, 0.0});
+  p.add({0.0, 1.5e-3, 3.5e-3}, 1e-3, 1308.0);
+  p.set_velocity(1, {0.0, 0.0, -0.25});
+  dem::ContactParameters c;
+  dem::SimulationSettings s;
+  s.dt = c.collision_time / 50.0;
+  s.gravity = {0, 0, -9.81};
+  s.skin = skin;
+  dem::Simulation sim(std::move(p), c, s);
+  sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, 0.7});
+  return sim;
+}
+
+}  // namespace
+
+TEST(Simulation, HistorySurvivesNeighbourListRebuilds) {
+  // Skin 0 rebuilds at nearly every step, a wide skin almost never: with histories carried by
+  // pair identity and forces summed in a canonical order, both trajectories are bit-identical.
+  auto a = oblique_scene(0.0), b = oblique_scene(5e-3);
+  for (int k = 0; k < 3000; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_GT(a.rebuilds(), 1000u);
+  EXPECT_LT(b.rebuilds(), 10u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(a.particles().x[i], b.particles().x[i]);
+    EXPECT_EQ(a.particles().z[i], b.particles().z[i]);
+    EXPECT_EQ(a.particles().wx[i], b.particles().wx[i]);
+  }
+}
+
+TEST(Simulation, HistoryIsDroppedWhenTheContactOpens) {
+  // Two identical oblique wall impacts in sequence on one Simulation: the second must not
+  // remember the first (the same result to the last bit).
+  dem::Particles p;
+  p.add({0, 0, 1.0001e-3}, 1e-3, 1308.0);
+  dem::ContactParameters c;
+  dem::SimulationSettings s;
+  s.dt = c.collision_time / 50.0;
+  s.gravity = {};
+  s.skin = 1e-3;
+  dem::Simulation sim(std::move(p), c, s);
+  sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, 0.7});
+  auto impact = [&] {
+    sim.particles().set_position(0, {0, 0, 1.0001e-3});
+    sim.particles().set_velocity(0, {0, 0.05, -0.2});
+    sim.particles().set_spin(0, {0, 0, 0});
+    sim.compute_forces();
+    for (int k = 0; k < 400; ++k) sim.step();
+    return sim.particles().velocity(0);
+  };
+  const Vec3 first = impact(), second = impact();
+  EXPECT_GT(first.z, 0.0);  // it bounced
+  EXPECT_EQ(first.y, second.y);
+  EXPECT_EQ(first.z, second.z);
+}
+
+TEST(Simulation, FixedParticlesDoNotMove) {
+  dem::Particles p;
+  p.add_fixed({0, 0, 0}, 1e-3);
+  p.add({0, 0, 1.99e-3}, 1e-3, 1308.0);
+  dem::ContactParameters c;
+  dem::SimulationSettings s;
+  s.dt = c.collision_time / 50.0;
+  dem::Simulation sim(std::move(p), c, s);
+  sim.run(2000);
+  EXPECT_EQ(sim.particles().z[0], 0.0);
+  EXPECT_GT(sim.particles().z[1], 1.9e-3);
+}
+
+TEST(Simulation, VelocityVerletIsSecondOrderOnAFreeFlight) {
+  // Ballistic motion is integrated exactly by velocity Verlet (constant force).
+  dem::Particles p;
+  p.add({0, 0, 1.0}, 1e-3, 1308.0);
+  p.set_velocity(0, {0.3, 0.0, 2.0});
+  dem::ContactParameters c;
+  dem::SimulationSettings s;
+  s.dt = 1e-5;
+  dem::Simulation sim(std::move(p), c, s);
+  sim.run(10000);
+  const double t = sim.time();
+  EXPECT_NEAR(sim.particles().z[0], 1.0 + 2.0 * t - 0.5 * 9.81 * t * t, 1e-12);
+  EXPECT_NEAR(sim.particles().x[0], 0.3 * t, 1e-12);
+}
