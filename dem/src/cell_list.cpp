@@ -13,14 +13,17 @@ bool within(const Particles& p, std::size_t i, std::size_t j, double skin) {
 }
 }  // namespace
 
-void CellList::find_pairs(const Particles& p, double skin, std::vector<Pair>& out) {
+void CellList::find_pairs(const Particles& p, double skin, std::vector<Pair>& out,
+                          const std::vector<std::uint8_t>* include) {
   out.clear();
   const std::size_t n = p.size();
   if (n < 2) return;
+  auto in = [&](std::size_t i) { return include == nullptr || (*include)[i] != 0; };
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   double rmax = 0.0;
   const std::vector<double>* pos[3] = {&p.x, &p.y, &p.z};
   for (std::size_t i = 0; i < n; ++i) {
+    if (!in(i)) continue;
     for (int d = 0; d < 3; ++d) {
       lo[d] = std::min(lo[d], (*pos[d])[i]);
       hi[d] = std::max(hi[d], (*pos[d])[i]);
@@ -29,6 +32,7 @@ void CellList::find_pairs(const Particles& p, double skin, std::vector<Pair>& ou
   }
   // Cells one interaction range wide; the grid is capped near 2N cells so a few far-flung
   // particles cannot blow up memory (wider cells stay correct, only slower).
+  if (!(rmax > 0.0)) return;  // nothing included
   double width = 2.0 * rmax + skin;
   auto cells_along = [&](double w, int d) {
     return static_cast<std::size_t>(std::floor((hi[d] - lo[d]) / w)) + 1;
@@ -41,8 +45,13 @@ void CellList::find_pairs(const Particles& p, double skin, std::vector<Pair>& ou
   // Counting sort of particles by cell.
   cell_of_.resize(n);
   start_.assign(ncell + 1, 0);
-  order_.resize(n);
+  std::size_t counted = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    if (!in(i)) {
+      cell_of_[i] = UINT32_MAX;
+      continue;
+    }
+    ++counted;
     std::size_t c[3];
     for (int d = 0; d < 3; ++d)
       c[d] = std::min(nc[d] - 1, static_cast<std::size_t>(((*pos[d])[i] - lo[d]) / width));
@@ -52,7 +61,9 @@ void CellList::find_pairs(const Particles& p, double skin, std::vector<Pair>& ou
   for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
   {
     std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    order_.resize(counted);
+    for (std::size_t i = 0; i < n; ++i)
+      if (cell_of_[i] != UINT32_MAX) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   for (std::size_t cz = 0; cz < nc[2]; ++cz)

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <istream>
+#include <ostream>
 #include <string>
+#include <unordered_set>
 
 namespace dem {
 
@@ -51,10 +54,46 @@ bool Simulation::needs_rebuild() const {
   return false;
 }
 
+void Simulation::mark_active_fixed() {
+  // A fixed particle takes part only if a free particle lies in its cell neighbourhood (cells
+  // one interaction range wide): until the next rebuild nothing moves more than skin/2, so no
+  // contact is missed, and the rest of a rough wall costs nothing.
+  const std::size_t n = p_.size();
+  include_.assign(n, 1);
+  active_fixed_ = 0;
+  bool any_fixed = false;
+  double rmax = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    any_fixed = any_fixed || p_.fixed(i);
+    rmax = std::max(rmax, p_.radius[i]);
+  }
+  if (!any_fixed) return;
+  const double w = 2.0 * rmax + s_.skin;
+  auto key = [](long a, long b, long c) {
+    return (static_cast<std::uint64_t>(a & 0x1FFFFF) << 42) |
+           (static_cast<std::uint64_t>(b & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(c & 0x1FFFFF);
+  };
+  auto cell = [&](double v) { return static_cast<long>(std::floor(v / w)); };
+  std::unordered_set<std::uint64_t> occupied;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!p_.fixed(i)) occupied.insert(key(cell(p_.x[i]), cell(p_.y[i]), cell(p_.z[i])));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!p_.fixed(i)) continue;
+    const long cx = cell(p_.x[i]), cy = cell(p_.y[i]), cz = cell(p_.z[i]);
+    bool near = false;
+    for (long a = -1; a <= 1 && !near; ++a)
+      for (long b = -1; b <= 1 && !near; ++b)
+        for (long c = -1; c <= 1 && !near; ++c) near = occupied.count(key(cx + a, cy + b, cz + c)) > 0;
+    include_[i] = near ? 1 : 0;
+    active_fixed_ += near ? 1 : 0;
+  }
+}
+
 void Simulation::rebuild() {
   ++rebuilds_;
+  mark_active_fixed();
   // Pairs: carry each history over by pair identity (both lists are sorted).
-  cells_.find_pairs(p_, s_.skin, scratch_pairs_);
+  cells_.find_pairs(p_, s_.skin, scratch_pairs_, &include_);
   std::vector<Vec3> history(scratch_pairs_.size());
   for (std::size_t a = 0, b = 0; a < scratch_pairs_.size() && b < pairs_.size();) {
     if (pairs_[b] < scratch_pairs_[a]) ++b;
@@ -93,6 +132,17 @@ void Simulation::rebuild() {
   z0_ = p_.z;
 }
 
+void Simulation::account(double m_eff, const Vec3& n, const Vec3& vel, const Vec3& old_history,
+                         const ContactLaw::Output& out) {
+  const double vn = dot(vel, n);
+  ledger_.dashpot += 2.0 * law_.gamma() * m_eff * vn * vn * s_.dt;
+  // Tangential: what the force takes from the bodies minus what the spring stores; positive
+  // when it slides (Coulomb slip), O(Δt²) while it sticks.
+  const double ks = law_.tangential_stiffness(m_eff);
+  ledger_.friction += -dot(out.tangential_force, vel - vn * n) * s_.dt -
+                      0.5 * ks * (norm2(out.history) - norm2(old_history));
+}
+
 void Simulation::compute_forces() {
   const std::size_t n = p_.size();
   std::fill(p_.fx.begin(), p_.fx.end(), 0.0);
@@ -118,7 +168,12 @@ void Simulation::compute_forces() {
     const double reach = p_.radius[i] + p_.radius[j];
     const double dist2 = norm2(d);
     if (dist2 >= reach * reach) {
-      pair_history_[k] = {};  // the contact opened (or never formed): forget its history
+      // The contact opened (or never formed): forget its history, and its spring energy.
+      if (track_energy_ && norm2(pair_history_[k]) > 0.0) {
+        const double m = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+        ledger_.spring_lost += 0.5 * law_.tangential_stiffness(m) * norm2(pair_history_[k]);
+      }
+      pair_history_[k] = {};
       continue;
     }
     const double dist = std::sqrt(dist2);
@@ -129,7 +184,20 @@ void Simulation::compute_forces() {
                      (p_.velocity(j) + cross(p_.spin(j), aj * nrm));
     double m_eff = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
     if (mass_fault) m_eff = p_.fixed(i) ? p_.mass[j] : p_.mass[i];
-    const auto out = law_.evaluate({nrm, overlap, vel, m_eff, s_.friction}, pair_history_[k], s_.dt);
+    const double mu = (p_.fixed(i) || p_.fixed(j)) ? s_.friction_fixed : s_.friction;
+    const auto out = law_.evaluate({nrm, overlap, vel, m_eff, mu}, pair_history_[k], s_.dt);
+    if (track_energy_) {
+      account(m_eff, nrm, vel, pair_history_[k], out);
+      if (p_.fixed(i) || p_.fixed(j)) {
+        // The wall particle's contact point moves with the rigid wall: ω × r_c.
+        const bool i_fixed = p_.fixed(i);
+        const double a = i_fixed ? ai : aj;
+        const std::uint32_t f = i_fixed ? i : j;
+        const Vec3 vwall = p_.velocity(f) + cross(p_.spin(f), (i_fixed ? -a : a) * nrm);
+        const Vec3 force_on_free = i_fixed ? -out.force : out.force;
+        ledger_.wall_work += dot(force_on_free, vwall) * s_.dt;
+      }
+    }
     pair_history_[k] = out.history;
     const Vec3 arm_t = cross(nrm, out.tangential_force);
     add_force(i, out.force, -ai * arm_t);
@@ -147,6 +215,8 @@ void Simulation::compute_forces() {
   for (auto& c : wall_candidates_) {
     const auto t = touch(walls_[c.wall], p_.position(c.i), p_.radius[c.i]);
     if (!t) {
+      if (track_energy_ && norm2(c.history) > 0.0)
+        ledger_.spring_lost += 0.5 * law_.tangential_stiffness(p_.mass[c.i]) * norm2(c.history);
       c.history = {};
       continue;
     }
@@ -156,6 +226,10 @@ void Simulation::compute_forces() {
     const Vec3 vel = p_.velocity(i) + cross(p_.spin(i), -ai * t->normal) - wall_v;
     const double m_eff = p_.mass[i];
     const auto out = law_.evaluate({t->normal, t->overlap, vel, m_eff, t->friction}, c.history, s_.dt);
+    if (track_energy_) {
+      account(m_eff, t->normal, vel, c.history, out);
+      ledger_.wall_work += dot(out.force, t->wall_velocity) * s_.dt;
+    }
     c.history = out.history;
     add_force(i, out.force, -ai * cross(t->normal, out.tangential_force));
     const double kn = law_.normal_stiffness(m_eff);
@@ -186,13 +260,52 @@ void Simulation::kick(double h) {
   }
 }
 
+void Simulation::set_fixed_rotation(double omega_x) {
+  fixed_omega_ = omega_x;
+  fixed_angle_ = 0.0;
+  ref_x_ = p_.x;
+  ref_y_ = p_.y;
+  ref_z_ = p_.z;
+  place_fixed();
+  rebuild();
+  compute_forces();
+}
+
+void Simulation::place_fixed() {
+  const double c = std::cos(fixed_angle_), s = std::sin(fixed_angle_);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!p_.fixed(i)) continue;
+    const double y = c * ref_y_[i] - s * ref_z_[i], z = s * ref_y_[i] + c * ref_z_[i];
+    p_.x[i] = ref_x_[i];
+    p_.y[i] = y;
+    p_.z[i] = z;
+    p_.set_velocity(i, {0.0, -fixed_omega_ * z, fixed_omega_ * y});
+    p_.set_spin(i, {fixed_omega_, 0.0, 0.0});
+  }
+}
+
+void Simulation::set_contact(const ContactParameters& contact, double dt) {
+  const ContactLaw law(contact);
+  if (!(dt > 0.0) || dt > law.stable_time_step())
+    throw std::invalid_argument("dt = " + fmt(dt) + " s exceeds the stable bound dt_max = " +
+                                fmt(law.stable_time_step()) + " s of the new contact law");
+  law_ = law;
+  s_.dt = dt;
+  compute_forces();
+}
+
 void Simulation::step() {
   const double dt = s_.dt;
   kick(0.5 * dt);
   for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (fixed_omega_ != 0.0 && p_.fixed(i)) continue;
     p_.x[i] += dt * p_.vx[i];
     p_.y[i] += dt * p_.vy[i];
     p_.z[i] += dt * p_.vz[i];
+  }
+  if (fixed_omega_ != 0.0) {
+    fixed_angle_ += fixed_omega_ * dt;
+    place_fixed();
   }
   if (needs_rebuild()) rebuild();
   compute_forces();
@@ -206,6 +319,132 @@ double Simulation::potential_energy() const {
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (!p_.fixed(i)) e -= p_.mass[i] * dot(s_.gravity, p_.position(i));
   return e;
+}
+
+}  // namespace dem
+
+// ---- checkpoints -------------------------------------------------------------------------
+namespace dem {
+
+namespace {
+constexpr std::uint64_t kMagic = 0x31544b4843534454ULL;  // "TDSCHKT1"
+
+template <class T>
+void put(std::ostream& o, const T& v) {
+  o.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+void get(std::istream& in, T& v) {
+  in.read(reinterpret_cast<char*>(&v), sizeof v);
+  if (!in) throw std::runtime_error("checkpoint is truncated");
+}
+template <class T>
+void put_vec(std::ostream& o, const std::vector<T>& v) {
+  put(o, static_cast<std::uint64_t>(v.size()));
+  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+}
+template <class T>
+void get_vec(std::istream& in, std::vector<T>& v) {
+  std::uint64_t n = 0;
+  get(in, n);
+  if (n > (1ULL << 34)) throw std::runtime_error("checkpoint is corrupt (array size)");
+  v.resize(n);
+  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+  if (!in) throw std::runtime_error("checkpoint is truncated");
+}
+}  // namespace
+
+void Simulation::save(std::ostream& o) const {
+  put(o, kMagic);
+  for (const auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz,
+                        &p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz, &p_.radius, &p_.mass,
+                        &p_.inv_mass, &p_.inv_inertia})
+    put_vec(o, *a);
+  put_vec(o, p_.species);
+  put(o, law_.parameters());
+  put(o, s_);
+  put(o, static_cast<std::uint64_t>(walls_.size()));
+  for (const auto& w : walls_) {
+    put(o, static_cast<std::uint8_t>(w.index()));
+    if (const auto* f = std::get_if<FlatWall>(&w)) put(o, *f);
+    else put(o, std::get<SphereWall>(w));
+  }
+  put_vec(o, pairs_);
+  put_vec(o, pair_history_);
+  put_vec(o, wall_candidates_);
+  put_vec(o, x0_);
+  put_vec(o, y0_);
+  put_vec(o, z0_);
+  put_vec(o, ref_x_);
+  put_vec(o, ref_y_);
+  put_vec(o, ref_z_);
+  put_vec(o, include_);
+  put(o, fixed_omega_);
+  put(o, fixed_angle_);
+  put(o, active_fixed_);
+  put(o, track_energy_);
+  put(o, ledger_);
+  put(o, time_);
+  put(o, steps_);
+  put(o, rebuilds_);
+  put(o, elastic_);
+  put(o, max_overlap_);
+  put(o, contacts_);
+  put(o, kMagic);
+}
+
+void Simulation::load(std::istream& in) {
+  std::uint64_t magic = 0;
+  get(in, magic);
+  if (magic != kMagic) throw std::runtime_error("not a tumbler checkpoint (bad magic number)");
+  for (auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.fx,
+                  &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz, &p_.radius, &p_.mass, &p_.inv_mass,
+                  &p_.inv_inertia})
+    get_vec(in, *a);
+  get_vec(in, p_.species);
+  ContactParameters cp;
+  get(in, cp);
+  law_ = ContactLaw(cp);
+  get(in, s_);
+  std::uint64_t nw = 0;
+  get(in, nw);
+  walls_.clear();
+  for (std::uint64_t k = 0; k < nw; ++k) {
+    std::uint8_t kind = 0;
+    get(in, kind);
+    if (kind == 0) {
+      FlatWall f;
+      get(in, f);
+      walls_.push_back(f);
+    } else {
+      SphereWall sw;
+      get(in, sw);
+      walls_.push_back(sw);
+    }
+  }
+  get_vec(in, pairs_);
+  get_vec(in, pair_history_);
+  get_vec(in, wall_candidates_);
+  get_vec(in, x0_);
+  get_vec(in, y0_);
+  get_vec(in, z0_);
+  get_vec(in, ref_x_);
+  get_vec(in, ref_y_);
+  get_vec(in, ref_z_);
+  get_vec(in, include_);
+  get(in, fixed_omega_);
+  get(in, fixed_angle_);
+  get(in, active_fixed_);
+  get(in, track_energy_);
+  get(in, ledger_);
+  get(in, time_);
+  get(in, steps_);
+  get(in, rebuilds_);
+  get(in, elastic_);
+  get(in, max_overlap_);
+  get(in, contacts_);
+  get(in, magic);
+  if (magic != kMagic) throw std::runtime_error("checkpoint is corrupt (bad end marker)");
 }
 
 }  // namespace dem

@@ -17,8 +17,10 @@ struct Pair {
 class CellList {
  public:
   // All pairs with |r_i − r_j| < r_i + r_j + skin, each once with i < j, in a canonical order
-  // (sorted), so the force sum has the same order whatever the cell layout.
-  void find_pairs(const Particles& p, double skin, std::vector<Pair>& out);
+  // (sorted), so the force sum has the same order whatever the cell layout. With `include`,
+  // only particles i with include[i] != 0 take part.
+  void find_pairs(const Particles& p, double skin, std::vector<Pair>& out,
+                  const std::vector<std::uint8_t>* include = nullptr);
 
  private:
   std::vector<std::uint32_t> cell_of_, start_, order_;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <vector>
 
 #include "dem/cell_list.hpp"
@@ -34,10 +35,21 @@ class ContactObserver {
   virtual void on_contact(const ContactSample& s) = 0;
 };
 
+// Energy flows accumulated over the run (when tracking is on), for the budget
+// E_mech(t) − E_mech(0) = W_wall − D: independent measures of each term.
+struct EnergyLedger {
+  double wall_work = 0.0;    // ∫ F_on_particle · v_wall(contact) dt, walls and fixed particles
+  double dashpot = 0.0;      // ∫ 2γ_n m_eff v_n² dt (≥ 0)
+  double friction = 0.0;     // ∫ −F_t·V_t dt − Δ(½ k_s |ζ|²): tangential slip dissipation
+  double spring_lost = 0.0;  // ½ k_s |ζ|² dropped when a contact opens
+  double dissipation() const { return dashpot + friction + spring_lost; }
+};
+
 struct SimulationSettings {
   double dt = 2e-6;                 // time step [s]
   Vec3 gravity{0.0, 0.0, -9.81};    // [m/s²]
-  double friction = 0.7;            // μ between particles (walls carry their own)
+  double friction = 0.7;            // μ between free particles (analytic walls carry their own)
+  double friction_fixed = 0.7;      // μ against fixed particles (the rough wall)
   double skin = 2e-4;               // neighbour-list skin [m]
 };
 
@@ -51,6 +63,21 @@ class Simulation {
   const std::vector<Wall>& walls() const { return walls_; }
 
   void set_observer(ContactObserver* o) { observer_ = o; }
+
+  // Fixed particles (a rough wall) turn rigidly about the x axis through the origin at omega_x,
+  // from their positions now; their velocity and spin are those of the solid-body rotation.
+  void set_fixed_rotation(double omega_x);
+  // Changes the contact law and time step (e.g. the soft-to-stiff ramp after filling);
+  // refuses an unstable step like the constructor.
+  void set_contact(const ContactParameters& contact, double dt);
+  void set_energy_tracking(bool on) { track_energy_ = on; }
+  const EnergyLedger& energy_ledger() const { return ledger_; }
+
+  // Bit-exact state for checkpoints: particles, walls, neighbour list, contact histories,
+  // clocks. load() restores it without rebuilding anything, so a resumed run continues exactly.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
+  std::size_t active_fixed() const { return active_fixed_; }
   void step();
   void run(std::uint64_t steps) { for (std::uint64_t s = 0; s < steps; ++s) step(); }
 
@@ -82,6 +109,9 @@ class Simulation {
   void rebuild();
   bool needs_rebuild() const;
   void kick(double half_dt);
+  void mark_active_fixed();
+  void account(double m_eff, const Vec3& n, const Vec3& vel, const Vec3& old_history,
+               const ContactLaw::Output& out);
 
   Particles p_;
   ContactLaw law_;
@@ -95,6 +125,17 @@ class Simulation {
   std::vector<WallCandidate> wall_candidates_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last rebuild
   std::vector<Pair> scratch_pairs_;
+
+  // Rigid rotation of the fixed particles.
+  double fixed_omega_ = 0.0;
+  double fixed_angle_ = 0.0;  // accumulated ω t of the fixed particles
+  std::vector<double> ref_x_, ref_y_, ref_z_;
+  std::vector<std::uint8_t> include_;  // which particles take part in the pair search
+  std::size_t active_fixed_ = 0;
+  void place_fixed();
+
+  bool track_energy_ = false;
+  EnergyLedger ledger_;
 
   double time_ = 0.0;
   std::uint64_t steps_ = 0, rebuilds_ = 0;

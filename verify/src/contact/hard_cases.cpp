@@ -72,6 +72,7 @@ void hard_cases(Report& r, const ContactOptions& o) {
     s.dt = cp.collision_time / 50.0;
     s.skin = 5e-5;
     s.friction = 0.0;
+    s.friction_fixed = 0.0;
     dem::Particles p;
     const double rw = 0.125e-3;
     for (int a = -14; a <= 14; ++a)

@@ -1,0 +1,67 @@
+// `tumbler run CASE`: a DEM run of a tumbler case to its HDF5 file, pictures and summary.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "dem/run.hpp"
+
+namespace app {
+
+namespace {
+void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
+  std::printf("\n== summary: %s ==\n", o.output.c_str());
+  std::printf("particles            %zu small + %zu large (+ %zu wall)\n", s.small, s.large, s.wall);
+  std::printf("simulated            %.3f s of rotation, %.3g particle-steps/s (free particles)\n",
+              s.simulated, s.particle_steps_per_second);
+  std::printf("achieved fill        %.3f (from the settled free surface)\n", s.achieved_fill);
+  std::printf("angle of repose      %.1f deg    flowing layer %.2f mm    surface speed %.3f m/s\n",
+              s.angle_of_repose, s.flowing_layer * 1e3, s.surface_speed);
+  std::printf("flow regime          %s%s (wall co-rotation %.2f)\n",
+              s.slipping ? "SLIPS against the wall; " : "",
+              s.slumping ? "slumps (intermittent)" : "continuous flow", s.corotation);
+  if (s.slipping || s.slumping)
+    std::printf("                     the paper excludes slipping or slumping beds from its results\n");
+  std::printf("radial segregation   %s\n", s.radially_segregated ? "yes (large particles at the surface)" : "not yet");
+  std::printf("energy budget        max |dE - W + D| / W = %.3g (tolerance 5 dt/tc = %.3g) %s\n",
+              s.energy_residual_max, s.energy_tolerance,
+              s.energy_residual_max <= s.energy_tolerance ? "closes" : "DOES NOT CLOSE");
+  std::printf("segregation index    I = %+.4f +- %.4f over the last %.3g s (fluctuation %.4f)\n",
+              s.settled.i_inf, s.settled.i_inf_error, s.settled.window, s.settled.fluctuation);
+  if (s.settled.settled)
+    std::printf("pattern              %s (settled: |change| %.4f < 2 x fluctuation)\n", s.pattern.c_str(),
+                std::fabs(s.settled.change));
+  else
+    std::printf("pattern              still transient (|change| %.4f >= 2 x fluctuation %.4f): no pattern yet\n",
+                std::fabs(s.settled.change), s.settled.fluctuation);
+}
+}  // namespace
+
+void add_run_command(CLI::App& root) {
+  auto o = std::make_shared<dem::RunOptions>();
+  auto no_pictures = std::make_shared<bool>(false);
+  auto quiet = std::make_shared<bool>(false);
+  auto* cmd = root.add_subcommand("run", "Run a tumbler case (DEM)");
+  cmd->add_option("case", o->case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->output, "output HDF5 file (default: <case name>.h5 here)");
+  cmd->add_flag("--force", o->force, "replace an existing output");
+  cmd->add_flag("--resume", o->resume, "continue a killed run from its checkpoint");
+  cmd->add_option("--bed", o->bed_in, "start from a settled bed file instead of filling")->check(CLI::ExistingFile);
+  cmd->add_option("--save-bed", o->bed_out, "write the settled bed to this file");
+  cmd->add_option("--stop-after", o->stop_after_wall_seconds, "stop after this many wall seconds (resumable)");
+  cmd->add_flag("--no-pictures", *no_pictures, "skip the PNG pictures");
+  cmd->add_flag("--quiet", *quiet, "no progress line");
+  cmd->callback([o, no_pictures, quiet] {
+    if (o->output.empty()) o->output = std::filesystem::path(o->case_path).stem().string() + ".h5";
+    o->pictures = !*no_pictures;
+    o->progress = !*quiet;
+    const auto s = dem::run_case(*o, std::cout);
+    if (s.completed) print_summary(s, *o);
+  });
+}
+
+}  // namespace app

@@ -1,0 +1,55 @@
+// The paper's analysis of a tumbler state (Sec. III): the axial segregation index of eq. (1),
+// axial concentration profiles by exact intersection with planes x = const, and the bed's free
+// surface, dynamic angle of repose, flowing-layer thickness, radial segregation and wall slip.
+// Only free particles count (species kSmall, kLarge); the rough wall's fixed particles do not.
+#pragma once
+
+#include <vector>
+
+#include "dem/particles.hpp"
+
+namespace dem {
+
+// I = (1/R) (Σ_L |x| v / Σ_L v − Σ_S |x| v / Σ_S v); > 0 is LSL, < 0 is SLS (paper eq. 1).
+double segregation_index(const Particles& p, double R);
+
+// Volume concentration of each species in the plane x = x_k: each particle contributes the exact
+// area π(r² − (x_i − x_k)²) of its circle of intersection. Planes with no solid get NaN.
+struct AxialProfile {
+  std::vector<double> x, c_small, c_large, solid_area;
+};
+AxialProfile axial_profile(const Particles& p, const std::vector<double>& planes);
+std::vector<double> uniform_planes(double x_min, double x_max, int n);
+
+// The free surface of a bed rotating about +x is close to the plane z = z0 + y tan β (the
+// tumbler's rotation tilts it in the y–z plane). Fitted to the top of the bed in slices of y:
+// per slice, the mean of (z + r) over its three highest particles, |x| < R/2.
+struct FreeSurface {
+  double z0 = 0.0;          // height at y = 0 [m]
+  double angle_deg = 0.0;   // dynamic angle of repose β, signed (> 0: rises towards +y)
+  bool valid = false;
+  Vec3 normal() const;      // unit, pointing out of the bed
+  Vec3 downhill() const;    // unit, in the y–z plane, along the surface, pointing down
+  double depth(const Vec3& q) const;  // distance below the surface (< 0 above it)
+};
+FreeSurface fit_free_surface(const Particles& p, double R);
+
+// Bulk fill of a sphere of radius R below a horizontal surface at height h: (1 + η)²(2 − η)/4.
+double fill_below(double h, double R);
+
+// Depth (along the surface normal, at the centre x ≈ 0, y ≈ 0) where the mean downhill velocity
+// changes sign: the flowing layer over the bed in solid-body rotation. NaN if not found.
+double flowing_layer_thickness(const Particles& p, const FreeSurface& s, double bin);
+// Mean downhill speed of the top layer (depth < one large diameter) near the centre.
+double surface_velocity(const Particles& p, const FreeSurface& s, double layer);
+
+// Radial segregation: the large particles' share of the solid volume within `layer` of the free
+// surface, over their share in the whole bed. 1 = mixed; > 1 large particles at the surface.
+double radial_segregation(const Particles& p, const FreeSurface& s, double layer);
+
+// Mean angular velocity about x of the particles within `layer` of the wall (radius R) and more
+// than 2·layer below the free surface (the bed in solid-body rotation), over ω: 1 for no slip,
+// well below 1 when the bed slips against the wall.
+double wall_corotation(const Particles& p, const FreeSurface& s, double R, double layer, double omega);
+
+}  // namespace dem

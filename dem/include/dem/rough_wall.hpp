@@ -1,0 +1,37 @@
+// The rough tumbler wall: a closely packed monolayer of fixed spheres of diameter d_w whose
+// centres lie on the sphere of radius R + d_w/2. Their inner envelope is the sphere of radius R,
+// so R (the case's radius) is the surface the flowing particles touch, for both wall kinds; the
+// fill fraction and the R of the segregation index refer to it.
+#pragma once
+
+#include <vector>
+
+#include "dem/vec3.hpp"
+
+namespace dem {
+
+struct RoughWall {
+  double inner_radius = 0.0;     // R
+  double particle_radius = 0.0;  // d_w / 2
+  double centre_radius = 0.0;    // R + d_w/2
+  std::vector<Vec3> centres;
+};
+
+// N = round(4π R_c² / ((√3/2) d_w²)) centres on a Fibonacci lattice (the area per centre of a
+// hexagonal close packing of spacing d_w), so neighbours sit about d_w apart.
+RoughWall make_rough_wall(double inner_radius, double wall_particle_diameter);
+
+struct RoughWallStats {
+  std::size_t count = 0;
+  double nearest_mean = 0.0, nearest_min = 0.0, nearest_max = 0.0;  // centre spacing [m]
+  double coverage = 0.0;  // share of the centre sphere within d_w/2 of a centre (hex: 0.907)
+  // Radius of the largest sphere that can pass through the layer: max over the centre sphere of
+  // (distance to the nearest centre) − d_w/2. A flowing particle smaller than this could escape.
+  double largest_hole_radius = 0.0;
+};
+// Sampled estimate (samples random points, then climbs to the local maxima of the nearest-
+// centre distance from the most open ones); deterministic for a given seed.
+RoughWallStats rough_wall_stats(const RoughWall& w, std::size_t samples = 200000,
+                                unsigned seed = 1);
+
+}  // namespace dem

@@ -1,0 +1,61 @@
+// A tumbler run from a case file to its HDF5 file, pictures and summary (`tumbler run`).
+//
+// Phases: fill (or read a settled bed), settle, rotate for the case's duration. During rotation
+// the on-line analysis samples the series every series_interval (I, angle of repose,
+// flowing-layer thickness, surface speed, radial segregation, wall co-rotation, largest overlap,
+// particles outside, energy budget), writes profiles and snapshots, and checkpoints at a fixed
+// wall-clock interval. Checkpoints hold the exact state, so --resume after a kill at any step
+// ends bit for bit where an uninterrupted run ends.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "dem/case.hpp"
+
+namespace dem {
+
+struct RunOptions {
+  std::string case_path;
+  std::string output;          // the run's HDF5 file (pictures and checkpoint beside it)
+  bool force = false;          // replace an existing output
+  bool resume = false;         // continue from <output>.ckpt
+  std::string bed_in;          // start from this settled bed instead of filling and settling
+  std::string bed_out;         // save the settled bed here
+  bool pictures = true;
+  bool progress = true;        // progress line on stderr
+  double stop_after_wall_seconds = 0;  // > 0: stop (as if killed) after this much wall time
+};
+
+// Settled test (docs/tumbler-scene.md): over the last window W = min(50 s, duration/2), the run
+// is settled when the change of I (mean of the last 5 % of W minus mean of the first 5 %) is
+// below twice the fluctuation (standard deviation of I over W). I_inf is the mean over W, its
+// error the standard error of 5 block means.
+struct SettledTest {
+  double window = 0, change = 0, fluctuation = 0, i_inf = 0, i_inf_error = 0;
+  bool settled = false;
+};
+SettledTest settled_test(const std::vector<double>& t, const std::vector<double>& index,
+                         double window_seconds);
+
+// |I| below this is no pattern (docs/tumbler-scene.md); the sign of I decides SLS/LSL.
+constexpr double kPatternThreshold = 0.05;
+// Radial segregation measure above this: large particles have gathered at the surface.
+constexpr double kRadialThreshold = 1.3;
+
+struct RunSummary {
+  std::size_t small = 0, large = 0, wall = 0;
+  double simulated = 0, particle_steps_per_second = 0;
+  double achieved_fill = 0, angle_of_repose = 0, flowing_layer = 0, surface_speed = 0;
+  double corotation = 0, energy_residual_max = 0, energy_tolerance = 0;
+  bool slipping = false, slumping = false, radially_segregated = false, completed = false;
+  SettledTest settled;
+  std::string pattern;  // "SLS", "LSL", "none", or "transient" when not settled
+};
+
+// Runs the case; returns the summary (completed = false if stopped early by
+// stop_after_wall_seconds). Throws CaseError or std::runtime_error with a clear message.
+RunSummary run_case(const RunOptions& o, std::ostream& log);
+
+}  // namespace dem

@@ -1,0 +1,42 @@
+// The tumbler scene built from a case: the bed, the wall (smooth frictional sphere or a rough
+// monolayer of fixed particles), gravity along −z, rotation about +x; and the two phases
+// before the measured run: settling from the loose start, then the start of rotation.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+#include "dem/case.hpp"
+#include "dem/rough_wall.hpp"
+#include "dem/simulation.hpp"
+
+namespace dem {
+
+// The law of the case, with the case's particle–particle friction in the settings.
+ContactParameters contact_of(const Case& c);
+SimulationSettings settings_of(const Case& c);
+
+// A simulation of the case around the given free particles; the wall is added (smooth: one
+// SphereWall of radius R; rough: the fixed particles of make_rough_wall) but does not turn yet.
+Simulation build_scene(const Case& c, Particles bed);
+
+// Settles the bed under gravity: most of settle_time with a ten times softer contact (Δt_c·10,
+// Δt_c/Δt = 20), then Δt_c ramped geometrically down to the case's value over a fifth of it
+// (one jump to full stiffness makes the bed jump), then the rest at the case's Δt_c and Δt.
+// progress(fraction) is called now and then.
+void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress = {});
+
+// Starts the wall turning at the case's rpm (the smooth sphere's surface velocity, or the rigid
+// rotation of the rough wall's particles).
+void start_rotation(Simulation& sim, const Case& c);
+
+// Resolved parameters and derived quantities, for the run's header: k_n and γ_n per pair class
+// (nominal diameters), Δt and its stable bound, particle counts, wall geometry.
+std::string describe_scene(const Case& c, const Simulation& sim);
+
+// A settled bed as text (one particle per line, all digits), to ship and start runs from.
+void write_bed(std::ostream& out, const Particles& p);
+Particles read_bed(std::istream& in, const std::string& source, double density);
+
+}  // namespace dem

@@ -1,0 +1,88 @@
+#include "dem/filling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dem {
+
+namespace {
+// E[d³] for d uniform in d0(1 ± p).
+double mean_cube(double d0, double p) {
+  const double a = d0 * (1 - p), b = d0 * (1 + p);
+  if (p == 0.0) return d0 * d0 * d0;
+  return (std::pow(b, 4) - std::pow(a, 4)) / (4.0 * (b - a));
+}
+double mean_volume(const Species& s) { return std::numbers::pi / 6.0 * mean_cube(s.diameter, s.polydispersity); }
+}  // namespace
+
+BedCounts bed_counts(const Case& c) {
+  const double solid = c.packing_fraction * c.fill * 4.0 / 3.0 * std::numbers::pi * std::pow(c.radius, 3);
+  return {static_cast<std::size_t>(std::llround(c.small.volume_share * solid / mean_volume(c.small))),
+          static_cast<std::size_t>(std::llround(c.large.volume_share * solid / mean_volume(c.large)))};
+}
+
+Particles fill_loose_bed(const Case& c, std::uint64_t seed) {
+  const BedCounts n = bed_counts(c);
+  const double ds = c.small.diameter * (1 + c.small.polydispersity);
+  const double dl = c.large.diameter * (1 + c.large.polydispersity);
+  const double site = 1.02 * ds;                                     // one small particle
+  const int k = std::max(1, static_cast<int>(std::floor(1.02 * dl / site + 1e-9)));
+  const double block = std::max(1.02 * dl, k * site);
+  const std::size_t small_blocks = (n.small + k * k * k - 1) / static_cast<std::size_t>(k * k * k);
+
+  // Blocks entirely inside the sphere, lowest first (ties broken by position for determinism).
+  std::vector<Vec3> blocks;
+  const double reach = c.radius - 0.5 * std::sqrt(3.0) * block - 0.01 * c.radius;
+  const int m = static_cast<int>(std::ceil(c.radius / block));
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int l = -m; l <= m; ++l) {
+        const Vec3 b{i * block, j * block, l * block};
+        if (norm(b) <= reach) blocks.push_back(b);
+      }
+  std::sort(blocks.begin(), blocks.end(), [](const Vec3& a, const Vec3& b) {
+    if (a.z != b.z) return a.z < b.z;
+    if (a.y != b.y) return a.y < b.y;
+    return a.x < b.x;
+  });
+  if (blocks.size() < n.large + small_blocks)
+    throw std::invalid_argument(
+        "fill = " + std::to_string(c.fill) + ": the loose start needs " +
+        std::to_string(n.large + small_blocks) + " blocks of " + std::to_string(block * 1e3) +
+        " mm but only " + std::to_string(blocks.size()) + " fit in the tumbler; lower the fill");
+
+  std::mt19937_64 rng(seed);
+  std::vector<int> kinds(n.large, kLarge);
+  kinds.insert(kinds.end(), small_blocks, kSmall);
+  std::shuffle(kinds.begin(), kinds.end(), rng);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto diameter = [&](const Species& s) { return s.diameter * (1 + s.polydispersity * (2 * u(rng) - 1)); };
+  auto jitter = [&](double room) { return (u(rng) - 0.5) * std::max(room, 0.0); };
+
+  Particles p;
+  std::size_t small_left = n.small;
+  for (std::size_t b = 0; b < kinds.size(); ++b) {
+    const Vec3 centre = blocks[b];
+    if (kinds[b] == kLarge) {
+      const double d = diameter(c.large), room = block - d;
+      p.add(centre + Vec3{jitter(room), jitter(room), jitter(room)}, 0.5 * d, c.density, kLarge);
+      continue;
+    }
+    for (int a = 0; a < k && small_left > 0; ++a)
+      for (int bb = 0; bb < k && small_left > 0; ++bb)
+        for (int cc = 0; cc < k && small_left > 0; ++cc, --small_left) {
+          const double d = diameter(c.small), room = site - d;
+          const Vec3 s = centre + Vec3{(a + 0.5 - 0.5 * k) * site, (bb + 0.5 - 0.5 * k) * site,
+                                       (cc + 0.5 - 0.5 * k) * site};
+          p.add(s + Vec3{jitter(room), jitter(room), jitter(room)}, 0.5 * d, c.density, kSmall);
+        }
+  }
+  return p;
+}
+
+}  // namespace dem

@@ -1,0 +1,128 @@
+#include "dem/rough_wall.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace dem {
+
+RoughWall make_rough_wall(double R, double dw) {
+  if (!(R > 0.0)) throw std::invalid_argument("rough wall: radius must be > 0");
+  if (!(dw > 0.0 && dw < R)) throw std::invalid_argument("rough wall: d_w must be in (0, R)");
+  RoughWall w;
+  w.inner_radius = R;
+  w.particle_radius = 0.5 * dw;
+  w.centre_radius = R + 0.5 * dw;
+  const double rc = w.centre_radius;
+  const auto n = static_cast<std::size_t>(
+      std::llround(4.0 * std::numbers::pi * rc * rc / (std::sqrt(3.0) / 2.0 * dw * dw)));
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  w.centres.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = 1.0 - 2.0 * (static_cast<double>(k) + 0.5) / static_cast<double>(n);
+    const double s = std::sqrt(1.0 - x * x), phi = golden * static_cast<double>(k);
+    w.centres.push_back(Vec3{x, s * std::cos(phi), s * std::sin(phi)} * rc);
+  }
+  return w;
+}
+
+namespace {
+
+// Nearest-centre queries on a uniform grid.
+class Grid {
+ public:
+  Grid(const std::vector<Vec3>& pts, double cell) : pts_(pts), cell_(cell) {
+    for (std::size_t i = 0; i < pts.size(); ++i) cells_[key(pts[i])].push_back(i);
+  }
+  // Distance to the nearest point, searching ±reach cells.
+  double nearest(const Vec3& q, int reach = 2, std::size_t skip = SIZE_MAX) const {
+    double best = INFINITY;
+    const long cx = c(q.x), cy = c(q.y), cz = c(q.z);
+    for (long a = -reach; a <= reach; ++a)
+      for (long b = -reach; b <= reach; ++b)
+        for (long d = -reach; d <= reach; ++d) {
+          const auto it = cells_.find(pack(cx + a, cy + b, cz + d));
+          if (it == cells_.end()) continue;
+          for (auto i : it->second)
+            if (i != skip) best = std::min(best, norm(pts_[i] - q));
+        }
+    return best;
+  }
+  Vec3 nearest_point(const Vec3& q) const {
+    double best = INFINITY;
+    Vec3 p;
+    const long cx = c(q.x), cy = c(q.y), cz = c(q.z);
+    for (long a = -2; a <= 2; ++a)
+      for (long b = -2; b <= 2; ++b)
+        for (long d = -2; d <= 2; ++d) {
+          const auto it = cells_.find(pack(cx + a, cy + b, cz + d));
+          if (it == cells_.end()) continue;
+          for (auto i : it->second)
+            if (const double r = norm(pts_[i] - q); r < best) { best = r; p = pts_[i]; }
+        }
+    return p;
+  }
+
+ private:
+  long c(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  static std::uint64_t pack(long a, long b, long d) {
+    return (static_cast<std::uint64_t>(a & 0x1FFFFF) << 42) |
+           (static_cast<std::uint64_t>(b & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(d & 0x1FFFFF);
+  }
+  std::uint64_t key(const Vec3& p) const { return pack(c(p.x), c(p.y), c(p.z)); }
+  const std::vector<Vec3>& pts_;
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
+
+}  // namespace
+
+RoughWallStats rough_wall_stats(const RoughWall& w, std::size_t samples, unsigned seed) {
+  RoughWallStats st;
+  st.count = w.centres.size();
+  const double dw = 2.0 * w.particle_radius;
+  const Grid grid(w.centres, dw);
+  st.nearest_min = INFINITY;
+  for (std::size_t i = 0; i < w.centres.size(); ++i) {
+    const double d = grid.nearest(w.centres[i], 2, i);
+    st.nearest_mean += d / static_cast<double>(w.centres.size());
+    st.nearest_min = std::min(st.nearest_min, d);
+    st.nearest_max = std::max(st.nearest_max, d);
+  }
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss;
+  auto on_sphere = [&](Vec3 v) { return v * (w.centre_radius / norm(v)); };
+  std::vector<std::pair<double, Vec3>> open;
+  std::size_t covered = 0;
+  for (std::size_t k = 0; k < samples; ++k) {
+    const Vec3 q = on_sphere({gauss(rng), gauss(rng), gauss(rng)});
+    const double d = grid.nearest(q);
+    covered += d <= w.particle_radius ? 1 : 0;
+    open.emplace_back(d, q);
+  }
+  st.coverage = static_cast<double>(covered) / static_cast<double>(samples);
+  // Climb from the 64 most open samples: step away from the nearest centre along the sphere.
+  std::partial_sort(open.begin(), open.begin() + std::min<std::size_t>(64, open.size()), open.end(),
+                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  double best = 0.0;
+  for (std::size_t k = 0; k < std::min<std::size_t>(64, open.size()); ++k) {
+    Vec3 q = open[k].second;
+    double d = open[k].first, step = 0.05 * dw;
+    for (int it = 0; it < 400 && step > 1e-6 * dw; ++it) {
+      const Vec3 away = q - grid.nearest_point(q);
+      const Vec3 trial = on_sphere(q + away * (step / norm(away)));
+      const double dt = grid.nearest(trial);
+      if (dt > d) { q = trial; d = dt; }
+      else step *= 0.5;
+    }
+    best = std::max(best, d);
+  }
+  st.largest_hole_radius = best - w.particle_radius;
+  return st;
+}
+
+}  // namespace dem

@@ -1,0 +1,376 @@
+#include "dem/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "dem/analysis.hpp"
+#include "dem/filling.hpp"
+#include "dem/pictures.hpp"
+#include "dem/provenance.hpp"
+#include "dem/run_file.hpp"
+#include "dem/scene.hpp"
+
+namespace dem {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+SettledTest settled_test(const std::vector<double>& t, const std::vector<double>& index, double window) {
+  SettledTest s;
+  s.window = window;
+  if (t.size() < 20) return s;
+  const double t_end = t.back();
+  std::vector<double> w;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_end - window && std::isfinite(index[k])) w.push_back(index[k]);
+  if (w.size() < 20) return s;
+  const std::size_t n = w.size(), edge = std::max<std::size_t>(1, n / 20);
+  auto mean = [](auto a, auto b) { return std::accumulate(a, b, 0.0) / static_cast<double>(b - a); };
+  s.i_inf = mean(w.begin(), w.end());
+  double var = 0;
+  for (double v : w) var += (v - s.i_inf) * (v - s.i_inf);
+  s.fluctuation = std::sqrt(var / static_cast<double>(n - 1));
+  s.change = mean(w.end() - static_cast<long>(edge), w.end()) - mean(w.begin(), w.begin() + static_cast<long>(edge));
+  s.settled = std::fabs(s.change) < 2.0 * s.fluctuation;
+  // Standard error of the mean from five block means (the samples are correlated).
+  double bm[5], bmean = 0;
+  for (int b = 0; b < 5; ++b) {
+    bm[b] = mean(w.begin() + static_cast<long>(b * n / 5), w.begin() + static_cast<long>((b + 1) * n / 5));
+    bmean += bm[b] / 5;
+  }
+  double bvar = 0;
+  for (double v : bm) bvar += (v - bmean) * (v - bmean);
+  s.i_inf_error = std::sqrt(bvar / 4.0 / 5.0);
+  return s;
+}
+
+namespace {
+
+constexpr std::uint64_t kCkptMagic = 0x31545055534e5552ULL;  // "RUNSUPT1"
+
+// The run's own state beside the simulation's: everything a resumed run needs.
+struct RunState {
+  Columns series;
+  std::uint64_t rotation_step0 = 0;  // sim.steps() when rotation started
+  double energy0 = 0;                // E_mech at rotation start
+  EnergyLedger ledger0;
+  double achieved_fill = 0;
+  std::uint64_t profiles_written = 0, snapshots_written = 0;
+};
+
+void save_state(std::ostream& o, const RunState& s) {
+  auto put = [&](const auto& v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(kCkptMagic);
+  put(static_cast<std::uint64_t>(s.series.size()));
+  for (const auto& [name, v] : s.series) {
+    put(static_cast<std::uint64_t>(name.size()));
+    o.write(name.data(), static_cast<std::streamsize>(name.size()));
+    put(static_cast<std::uint64_t>(v.size()));
+    o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(double)));
+  }
+  put(s.rotation_step0);
+  put(s.energy0);
+  put(s.ledger0);
+  put(s.achieved_fill);
+  put(s.profiles_written);
+  put(s.snapshots_written);
+}
+
+RunState load_state(std::istream& in) {
+  auto get = [&](auto& v) {
+    in.read(reinterpret_cast<char*>(&v), sizeof v);
+    if (!in) throw std::runtime_error("checkpoint is truncated");
+  };
+  RunState s;
+  std::uint64_t magic = 0, n = 0;
+  get(magic);
+  if (magic != kCkptMagic) throw std::runtime_error("not a tumbler run checkpoint");
+  get(n);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    std::uint64_t len = 0, m = 0;
+    get(len);
+    std::string name(len, '\0');
+    in.read(name.data(), static_cast<std::streamsize>(len));
+    get(m);
+    std::vector<double> v(m);
+    in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(m * sizeof(double)));
+    if (!in) throw std::runtime_error("checkpoint is truncated");
+    s.series[name] = std::move(v);
+  }
+  get(s.rotation_step0);
+  get(s.energy0);
+  get(s.ledger0);
+  get(s.achieved_fill);
+  get(s.profiles_written);
+  get(s.snapshots_written);
+  return s;
+}
+
+// Writes the checkpoint beside the output, atomically (temporary name, then rename).
+void write_checkpoint(const std::string& path, const Simulation& sim, const RunState& st) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
+    save_state(f, st);
+    sim.save(f);
+    if (!f) throw std::runtime_error("writing checkpoint " + tmp + " failed");
+  }
+  fs::rename(tmp, path);
+}
+
+bool state_is_finite(const Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] + p.wx[i] + p.wy[i] + p.wz[i]))
+      return false;
+  return true;
+}
+
+std::string base_of(const std::string& h5) {
+  const fs::path p(h5);
+  return (p.parent_path() / p.stem()).string();
+}
+
+std::string fmt_time(double s) {
+  char b[32];
+  if (s >= 3600) std::snprintf(b, sizeof b, "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
+  else std::snprintf(b, sizeof b, "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
+  return b;
+}
+
+}  // namespace
+
+RunSummary run_case(const RunOptions& o, std::ostream& log) {
+  const Case c = load_case(o.case_path);
+  const std::string ckpt = o.output + ".ckpt";
+  const double h = 1.0 / c.dt_ratio;
+  RunSummary sum;
+  sum.energy_tolerance = 5.0 * h;
+
+  // --- state: fresh, or from the checkpoint -----------------------------------------------
+  RunState st;
+  std::optional<Simulation> sim;
+  std::optional<RunFile> file;
+  if (o.resume) {
+    std::ifstream f(ckpt, std::ios::binary);
+    if (!f) throw std::runtime_error("--resume: no checkpoint " + ckpt + " (the run never reached one; start it again)");
+    st = load_state(f);
+    sim.emplace(build_scene(c, Particles{}));
+    sim->load(f);
+    const std::string stored = read_attribute_string(o.output + ".partial", "case_toml");
+    if (stored != to_toml(c))
+      throw std::runtime_error("--resume: " + o.case_path + " differs from the case this run was started with");
+    file.emplace(RunFile::reopen(o.output, sim->time()));
+    log << "resuming " << o.output << " at t = " << sim->time() << " s (step " << sim->steps() << ")\n";
+  } else {
+    Particles bed;
+    if (!o.bed_in.empty()) {
+      std::ifstream f(o.bed_in);
+      if (!f) throw std::runtime_error("--bed: cannot read " + o.bed_in);
+      bed = read_bed(f, o.bed_in, c.density);
+    } else {
+      bed = fill_loose_bed(c, c.seed);
+    }
+    sim.emplace(build_scene(c, std::move(bed)));
+    const auto& bi = build_info();
+    Attributes attrs{{"case_toml", to_toml(c)}, {"case_file", o.case_path},
+                     {"git_revision", bi.git_revision}, {"build_type", bi.build_type},
+                     {"compiler", bi.compiler}, {"compiler_flags", bi.compiler_flags},
+                     {"dt", c.dt()}, {"gamma_n", sim->law().gamma()},
+                     {"stable_dt", sim->law().stable_time_step()}, {"radius", c.radius},
+                     {"scene", describe_scene(c, *sim)}};
+    file.emplace(RunFile::create(o.output, o.force, attrs));
+    log << describe_scene(c, *sim);
+    if (o.bed_in.empty()) {
+      log << "settling " << c.settle_time << " s ...\n";
+      const auto t0 = Clock::now();
+      settle(*sim, c, [&](double frac) {
+        if (o.progress) std::fprintf(stderr, "\r  settling %3.0f %%", 100 * frac);
+      });
+      if (o.progress) std::fprintf(stderr, "\r  settled in %.1f s wall\n", std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    if (!o.bed_out.empty()) {
+      std::ofstream f(o.bed_out + ".tmp");
+      write_bed(f, sim->particles());
+      f.close();
+      fs::rename(o.bed_out + ".tmp", o.bed_out);
+      log << "settled bed written to " << o.bed_out << "\n";
+    }
+    const FreeSurface s0 = fit_free_surface(sim->particles(), c.radius);
+    st.achieved_fill = fill_below(s0.z0, c.radius);
+    log << "achieved bulk fill from the settled free surface: " << st.achieved_fill << " (requested " << c.fill << ")\n";
+    file->set_attribute("achieved_fill", st.achieved_fill);
+    start_rotation(*sim, c);
+    sim->set_energy_tracking(true);
+    st.rotation_step0 = sim->steps();
+    st.energy0 = sim->mechanical_energy();
+    st.ledger0 = sim->energy_ledger();
+    write_checkpoint(ckpt, *sim, st);
+  }
+
+  // --- rotation ---------------------------------------------------------------------------
+  Simulation& S = *sim;
+  const auto every = [&](double seconds) { return std::max<std::uint64_t>(1, std::llround(seconds / c.dt())); };
+  const std::uint64_t total = std::llround(c.duration / c.dt());
+  const std::uint64_t k_series = every(c.series_interval), k_profile = every(c.profile_interval),
+                      k_snap = every(c.snapshot_interval);
+  const double dl = c.large.diameter, outer = c.radius + (c.wall == WallKind::rough ? c.wall_particle_diameter : 0.0);
+  const auto planes = uniform_planes(-c.radius, c.radius, 200);
+  std::size_t nfree = 0;
+  for (std::size_t i = 0; i < S.particles().size(); ++i) nfree += S.particles().fixed(i) ? 0 : 1;
+
+  auto sample = [&](std::uint64_t k) {
+    const Particles& p = S.particles();
+    const FreeSurface fs_ = fit_free_surface(p, c.radius);
+    std::size_t outside = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed(i) && norm(p.position(i)) > outer) ++outside;
+    const EnergyLedger& L = S.energy_ledger();
+    const double W = L.wall_work - st.ledger0.wall_work, D = L.dissipation() - st.ledger0.dissipation();
+    const double dE = S.mechanical_energy() - st.energy0;
+    auto& s = st.series;
+    s["time"].push_back(static_cast<double>(k) * c.dt());
+    s["segregation_index"].push_back(segregation_index(p, c.radius));
+    s["angle_of_repose_deg"].push_back(fs_.valid ? fs_.angle_deg : NAN);
+    s["flowing_layer_m"].push_back(flowing_layer_thickness(p, fs_, 0.5 * dl));
+    s["surface_speed_m_s"].push_back(surface_velocity(p, fs_, dl));
+    s["radial_segregation"].push_back(radial_segregation(p, fs_, 2.0 * dl));
+    s["wall_corotation"].push_back(wall_corotation(p, fs_, c.radius, dl, c.omega()));
+    s["max_overlap"].push_back(S.max_overlap());
+    s["outside"].push_back(static_cast<double>(outside));
+    s["wall_work_J"].push_back(W);
+    s["dissipation_J"].push_back(D);
+    s["mechanical_energy_change_J"].push_back(dE);
+    s["energy_residual"].push_back(std::fabs(W) > 0 ? (dE - W + D) / std::fabs(W) : 0.0);
+    return outside;
+  };
+
+  const auto wall0 = Clock::now();
+  auto last_ckpt = wall0, last_progress = wall0;
+  const std::uint64_t start_step = S.steps() - st.rotation_step0;
+  bool stopped_early = false;
+  for (std::uint64_t k = start_step; k < total;) {
+    S.step();
+    ++k;
+    if (k % k_series == 0 || k == total) {
+      if (!state_is_finite(S.particles()))
+        throw std::runtime_error("non-finite particle state at t = " + std::to_string(k * c.dt()) +
+                                 " s of rotation; the last good checkpoint is " + ckpt);
+      if (const std::size_t out = sample(k); out > 0)
+        throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler at t = " +
+                                 std::to_string(k * c.dt()) + " s; the last good checkpoint is " + ckpt);
+    }
+    if (k % k_profile == 0) {
+      const auto prof = axial_profile(S.particles(), planes);
+      file->write_profile(k * c.dt(), prof.x, prof.c_small, prof.c_large);
+    }
+    if (k % k_snap == 0) file->write_snapshot(S.steps(), k * c.dt(), S.particles(), free_particles_only());
+    const auto now = Clock::now();
+    if (o.progress && std::chrono::duration<double>(now - last_progress).count() > 2.0) {
+      const double el = std::chrono::duration<double>(now - wall0).count();
+      const double rate = static_cast<double>(k - start_step) * static_cast<double>(nfree) / el;
+      const double eta = el / static_cast<double>(k - start_step) * static_cast<double>(total - k);
+      const auto& I = st.series["segregation_index"];
+      std::fprintf(stderr, "\r  t = %7.3f / %g s   I = %+.4f   %.3g particle-steps/s   ETA %s   ",
+                   k * c.dt(), c.duration, I.empty() ? 0.0 : I.back(), rate, fmt_time(eta).c_str());
+      last_progress = now;
+    }
+    if (std::chrono::duration<double>(now - last_ckpt).count() > c.checkpoint_wall_seconds) {
+      file->write_series(st.series);
+      file->flush();
+      write_checkpoint(ckpt, S, st);
+      last_ckpt = now;
+    }
+    if (o.stop_after_wall_seconds > 0 &&
+        std::chrono::duration<double>(now - wall0).count() > o.stop_after_wall_seconds) {
+      stopped_early = true;
+      break;
+    }
+  }
+  if (o.progress) std::fprintf(stderr, "\n");
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  // --- summary ----------------------------------------------------------------------------
+  const auto& s = st.series;
+  const auto& t = s.at("time");
+  for (std::size_t i = 0; i < S.particles().size(); ++i) {
+    const auto& p = S.particles();
+    if (p.fixed(i)) ++sum.wall;
+    else if (p.species[i] == kLarge) ++sum.large;
+    else ++sum.small;
+  }
+  sum.simulated = t.empty() ? 0 : t.back();
+  sum.particle_steps_per_second = static_cast<double>(S.steps() - st.rotation_step0 - start_step) * nfree / wall_s;
+  sum.achieved_fill = st.achieved_fill;
+  // Flow statistics after the first quarter turn (the start-up of the flow).
+  const double t_flow = 0.25 * 60.0 / c.rpm;
+  auto mean_after = [&](const std::string& name) {
+    double acc = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= t_flow && std::isfinite(s.at(name)[k])) { acc += s.at(name)[k]; ++n; }
+    return n ? acc / n : NAN;
+  };
+  sum.angle_of_repose = mean_after("angle_of_repose_deg");
+  sum.flowing_layer = mean_after("flowing_layer_m");
+  sum.surface_speed = mean_after("surface_speed_m_s");
+  sum.corotation = mean_after("wall_corotation");
+  // Slip: the bed near the wall turns markedly slower than the wall. Slumping: the surface
+  // speed drops below a fifth of its mean in more than a tenth of the samples.
+  sum.slipping = sum.corotation < 0.8;
+  int low = 0, n_flow = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_flow) {
+      ++n_flow;
+      low += s.at("surface_speed_m_s")[k] < 0.2 * sum.surface_speed ? 1 : 0;
+    }
+  sum.slumping = n_flow > 0 && low > n_flow / 10;
+  for (double r : s.at("energy_residual")) sum.energy_residual_max = std::max(sum.energy_residual_max, std::fabs(r));
+  const auto& rs = s.at("radial_segregation");
+  sum.radially_segregated = !rs.empty() && rs.back() > kRadialThreshold;
+  sum.settled = settled_test(t, s.at("segregation_index"), std::min(50.0, 0.5 * c.duration));
+  if (!sum.settled.settled) sum.pattern = "transient";
+  else if (sum.settled.i_inf > kPatternThreshold) sum.pattern = "LSL";
+  else if (sum.settled.i_inf < -kPatternThreshold) sum.pattern = "SLS";
+  else sum.pattern = "none";
+
+  file->write_series(st.series);
+  if (stopped_early) {
+    file->flush();
+    write_checkpoint(ckpt, S, st);
+    log << "stopped after " << wall_s << " s wall at t = " << sum.simulated << " s; resume with --resume\n";
+    return sum;  // RunFile closes as .partial (complete = 0)
+  }
+  const Attributes result{{"I_inf", sum.settled.i_inf}, {"I_inf_error", sum.settled.i_inf_error},
+                          {"I_fluctuation", sum.settled.fluctuation}, {"settled", std::int64_t(sum.settled.settled)},
+                          {"pattern", sum.pattern}, {"angle_of_repose_deg", sum.angle_of_repose},
+                          {"flowing_layer_m", sum.flowing_layer}, {"surface_speed_m_s", sum.surface_speed},
+                          {"wall_corotation", sum.corotation}, {"slipping", std::int64_t(sum.slipping)},
+                          {"slumping", std::int64_t(sum.slumping)},
+                          {"energy_residual_max", sum.energy_residual_max}};
+  for (const auto& [k, v] : result) file->set_attribute(k, v);
+  const auto prof = axial_profile(S.particles(), planes);
+  if (o.pictures && c.pictures) {
+    const std::string b = base_of(o.output);
+    surface_view_png(b + "_surface.png", S.particles(), c.radius);
+    cross_section_png(b + "_section.png", S.particles(), c.radius);
+    plot_series_png(b + "_index.png", "axial segregation index", "t [s]", "I", t,
+                    {{"I(t)", s.at("segregation_index")}});
+    plot_profiles_png(b + "_profiles.png", prof.x, prof.c_small, prof.c_large);
+  }
+  file->finish();
+  fs::remove(ckpt);
+  sum.completed = true;
+  return sum;
+}
+
+}  // namespace dem

@@ -1,0 +1,172 @@
+#include "dem/scene.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <istream>
+#include <limits>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "dem/filling.hpp"
+
+namespace dem {
+
+ContactParameters contact_of(const Case& c) { return c.contact; }
+
+SimulationSettings settings_of(const Case& c) {
+  SimulationSettings s;
+  s.dt = c.dt();
+  s.gravity = {0.0, 0.0, -9.81};
+  s.friction = c.mu;
+  s.friction_fixed = c.mu_wall;  // particles against rough-wall particles
+  s.skin = c.skin > 0.0 ? c.skin : 0.1 * c.small.diameter;
+  return s;
+}
+
+Simulation build_scene(const Case& c, Particles bed) {
+  if (c.wall == WallKind::rough) {
+    const RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter);
+    for (const Vec3& q : w.centres) bed.add_fixed(q, w.particle_radius, {}, kWall);
+  }
+  Simulation sim(std::move(bed), contact_of(c), settings_of(c));
+  if (c.wall == WallKind::smooth) sim.add_wall(SphereWall{{0, 0, 0}, c.radius, 0.0, c.mu_wall});
+  return sim;
+}
+
+
+void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress) {
+  const double total = c.settle_time;
+  ContactParameters soft = c.contact;
+  soft.collision_time = 10.0 * c.contact.collision_time;
+  struct Stage {
+    double tc, dt, seconds;
+  };
+  std::vector<Stage> stages{{soft.collision_time, soft.collision_time / 20.0, 0.6 * total}};
+  const int ramp = 5;
+  for (int k = 1; k <= ramp; ++k) {
+    const double tc = soft.collision_time * std::pow(c.contact.collision_time / soft.collision_time, double(k) / ramp);
+    const double ratio = 20.0 + (c.dt_ratio - 20.0) * k / ramp;
+    stages.push_back({tc, tc / ratio, 0.2 * total / ramp});
+  }
+  stages.push_back({c.contact.collision_time, c.dt(), 0.2 * total});
+  double done = 0.0;
+  for (const auto& st : stages) {
+    ContactParameters cp = c.contact;
+    cp.collision_time = st.tc;
+    sim.set_contact(cp, st.dt);
+    const auto steps = static_cast<long>(std::ceil(st.seconds / st.dt));
+    for (long k = 0; k < steps; ++k) {
+      sim.step();
+      if (progress && k % 2000 == 0) progress((done + k * st.dt) / total);
+    }
+    done += st.seconds;
+  }
+  // Stop the residual motion so that rotation starts from rest.
+  auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed(i)) {
+      p.set_velocity(i, {});
+      p.set_spin(i, {});
+    }
+  sim.set_contact(c.contact, c.dt());
+}
+
+void start_rotation(Simulation& sim, const Case& c) {
+  if (c.wall == WallKind::smooth) {
+    for (std::size_t k = 0; k < sim.walls().size(); ++k)
+      if (auto* s = std::get_if<SphereWall>(&sim.wall(k))) s->omega_x = c.omega();
+    sim.compute_forces();
+  } else {
+    sim.set_fixed_rotation(c.omega());
+  }
+}
+
+std::string describe_scene(const Case& c, const Simulation& sim) {
+  std::ostringstream o;
+  char line[256];
+  const auto& law = sim.law();
+  auto mass = [&](double d) { return c.density * std::numbers::pi / 6.0 * d * d * d; };
+  const double ms = mass(c.small.diameter), ml = mass(c.large.diameter);
+  std::size_t ns = 0, nl = 0, nw = 0;
+  const auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed(i)) ++nw;
+    else if (p.species[i] == kLarge) ++nl;
+    else ++ns;
+  }
+  std::snprintf(line, sizeof line, "case %s: R = %.4g m, fill %.3g, %.4g rpm (omega %.4g rad/s), %s wall\n",
+                c.name.c_str(), c.radius, c.fill, c.rpm, c.omega(),
+                c.wall == WallKind::smooth ? "smooth" : "rough");
+  o << line;
+  if (c.wall == WallKind::rough) {
+    std::snprintf(line, sizeof line,
+                  "  rough wall: %zu fixed particles d_w = %.4g mm, centres at R + d_w/2 = %.5g m\n", nw,
+                  c.wall_particle_diameter * 1e3, c.radius + 0.5 * c.wall_particle_diameter);
+    o << line;
+  }
+  std::snprintf(line, sizeof line,
+                "  particles: %zu small (d %.3g mm +-%.0f%%), %zu large (d %.3g mm +-%.0f%%), rho %.5g kg/m3\n",
+                ns, c.small.diameter * 1e3, c.small.polydispersity * 100, nl, c.large.diameter * 1e3,
+                c.large.polydispersity * 100, c.density);
+  o << line;
+  std::snprintf(line, sizeof line,
+                "  contact: tc = %.4g s, e = %.4g, mu = %.3g, mu_wall = %.3g, k_s/k_n = %.4g, gamma_n = %.6g 1/s%s\n",
+                c.contact.collision_time, c.contact.restitution, c.mu, c.mu_wall, c.contact.stiffness_ratio,
+                law.gamma(), c.contact.clamp_attraction ? ", F_n >= 0 clamped" : "");
+  o << line;
+  const struct {
+    const char* name;
+    double m;
+  } classes[] = {{"small-small", ms / 2}, {"small-large", ms * ml / (ms + ml)}, {"large-large", ml / 2},
+                 {"small-wall", ms}, {"large-wall", ml}};
+  for (const auto& k : classes) {
+    std::snprintf(line, sizeof line, "    %-12s m_eff %.4g kg  k_n %.5g N/m  2 gamma_n m_eff %.4g kg/s\n",
+                  k.name, k.m, law.normal_stiffness(k.m), 2 * law.gamma() * k.m);
+    o << line;
+  }
+  std::snprintf(line, sizeof line, "  dt = %.4g s = tc/%.4g (stable bound tc/%.3g), skin %.3g mm\n",
+                sim.settings().dt, c.dt_ratio, c.contact.collision_time / law.stable_time_step(),
+                sim.settings().skin * 1e3);
+  o << line;
+  return o.str();
+}
+
+void write_bed(std::ostream& out, const Particles& p) {
+  out << "# tumbler bed v1: species radius_m x y z vx vy vz wx wy wz (free particles only)\n";
+  char line[512];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed(i)) continue;
+    std::snprintf(line, sizeof line, "%d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                  p.species[i], p.radius[i], p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i],
+                  p.wy[i], p.wz[i]);
+    out << line;
+  }
+}
+
+Particles read_bed(std::istream& in, const std::string& source, double density) {
+  Particles p;
+  std::string line;
+  long lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    int s;
+    double r, v[9];
+    ls >> s >> r;
+    for (double& x : v) ls >> x;
+    if (!ls || (s != kSmall && s != kLarge) || !(r > 0))
+      throw std::runtime_error(source + ":" + std::to_string(lineno) +
+                               ": expected 'species(0|1) radius x y z vx vy vz wx wy wz'");
+    const auto i = p.add({v[0], v[1], v[2]}, r, density, s);
+    p.set_velocity(i, {v[3], v[4], v[5]});
+    p.set_spin(i, {v[6], v[7], v[8]});
+  }
+  if (p.size() == 0) throw std::runtime_error(source + ": no particles");
+  return p;
+}
+
+}  // namespace dem
