@@ -1,0 +1,263 @@
+// The reduced model in the front end: `tumbler predict` (one prediction from a drift table or the
+// closure), `tumbler phase` (a phase diagram over two closure parameters) and
+// `tumbler verify reduced` (verification cases, injected faults, the speed-against-error study).
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "commands.hpp"
+#include "reduced/closure.hpp"
+#include "reduced/drift_table.hpp"
+#include "reduced/output.hpp"
+#include "reduced/parallel.hpp"
+#include "reduced/prediction.hpp"
+#include "verify/reduced_cases.hpp"
+#include "verify_reduced.hpp"
+
+namespace app {
+namespace {
+
+struct ModelOptions {
+  std::string drift;  // empty: closure
+  double radius = 0.07, fill = 0.3, large_fraction = 0.5;
+  reduced::ClosureParameters closure;
+  reduced::PredictionSettings solver;
+};
+
+void add_model_options(CLI::App* cmd, ModelOptions& m) {
+  cmd->add_option("--drift", m.drift,
+                  "drift table (CSV, or HDF5 with group /drift); without it the analytic closure "
+                  "is used")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--radius", m.radius, "tumbler radius R [m]")->capture_default_str();
+  cmd->add_option("--fill", m.fill, "fill fraction f, in (0, 1)")->capture_default_str();
+  cmd->add_option("--large-fraction", m.large_fraction, "large-particle share φ, in (0, 1)")
+      ->capture_default_str();
+  auto& c = m.closure;
+  cmd->add_option("--omega", c.omega, "closure: rotation rate [rad/s]")->capture_default_str();
+  cmd->add_option("--curvature", c.curvature, "closure: curvature amplitude a [-]")
+      ->capture_default_str();
+  cmd->add_option("--surface-drift", c.surface_drift, "closure: surface drift amplitude d_L [-]")
+      ->capture_default_str();
+  cmd->add_option("--deep-drift", c.deep_drift, "closure: deep drift amplitude d_S [-]")
+      ->capture_default_str();
+  cmd->add_option("--small-exit", c.small_exit, "closure: exit position p_S of small particles")
+      ->capture_default_str();
+  cmd->add_option("--sigma-small", c.sigma_small, "closure: per-pass rms displacement, small [m]")
+      ->capture_default_str();
+  cmd->add_option("--sigma-large", c.sigma_large, "closure: per-pass rms displacement, large [m]")
+      ->capture_default_str();
+  cmd->add_option("--cells", m.solver.cells, "finite-volume cells")->capture_default_str();
+  cmd->add_option("--rtol", m.solver.rel_tol, "CVODE relative tolerance")->capture_default_str();
+  cmd->add_option("--atol", m.solver.abs_tol, "CVODE absolute tolerance")->capture_default_str();
+}
+
+reduced::Transport transport_for(const ModelOptions& m, const reduced::Bed& bed) {
+  if (m.drift.empty()) return reduced::closure_transport(bed, m.closure);
+  return reduced::transport_from_passes(
+      reduced::interpolated_passes(reduced::read_drift_table(m.drift)));
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.12g", v);
+  return b;
+}
+
+void print_json(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m) {
+  const auto& s = p.transient.stats;
+  out << "{\n  \"pattern\": \"" << reduced::to_string(p.pattern) << "\",\n"
+      << "  \"I_inf\": " << json_number(p.index_final) << ",\n"
+      << "  \"I_steady_analytic\": " << json_number(p.index_steady_analytic) << ",\n"
+      << "  \"t_half\": " << json_number(p.t_half) << ",\n"
+      << "  \"I_max\": " << json_number(p.index_max) << ",\n"
+      << "  \"bands\": " << p.bands << ",\n"
+      << "  \"steady_reached\": " << (p.transient.steady ? "true" : "false") << ",\n"
+      << "  \"t_end\": " << json_number(p.transient.t_end) << ",\n"
+      << "  \"max_rel_volume_error\": " << json_number(p.transient.max_volume_error) << ",\n"
+      << "  \"source\": \"" << (m.drift.empty() ? "closure" : m.drift) << "\",\n"
+      << "  \"radius_m\": " << json_number(m.radius) << ", \"fill\": " << json_number(m.fill)
+      << ", \"large_fraction\": " << json_number(m.large_fraction) << ",\n"
+      << "  \"cells\": " << m.solver.cells << ", \"rel_tol\": " << json_number(m.solver.rel_tol)
+      << ", \"abs_tol\": " << json_number(m.solver.abs_tol) << ",\n"
+      << "  \"wall_seconds\": " << json_number(p.wall_seconds) << ",\n"
+      << "  \"solver\": {\"steps\": " << s.steps << ", \"rhs_evals\": " << s.rhs_evals
+      << ", \"jac_evals\": " << s.jac_evals << ", \"lin_setups\": " << s.lin_setups
+      << ", \"newton_iters\": " << s.nonlin_iters << ", \"newton_conv_fails\": "
+      << s.nonlin_conv_fails << ", \"err_test_fails\": " << s.err_test_fails << "}\n}\n";
+}
+
+void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m) {
+  char b[600];
+  std::snprintf(b, sizeof b,
+                "reduced model: R = %.4g m, f = %.3g, φ = %.3g, source %s\n"
+                "  pattern              %s (%d bands; 'none' if |I| < %.2f)\n"
+                "  I_inf                %.6f   (transient, t_end = %.4g s, steady %s)\n"
+                "  I_steady_analytic    %.6f   (%s)\n"
+                "  I_max(f, φ)          %.6f\n"
+                "  t_half               %.6g s\n"
+                "  large volume error   %.2e (relative, max over the run)\n"
+                "  discretisation       %d cells, CVODE BDF rtol %.1e atol %.1e, %.3f s wall\n",
+                m.radius, m.fill, m.large_fraction, m.drift.empty() ? "closure" : m.drift.c_str(),
+                reduced::to_string(p.pattern).c_str(), p.bands, reduced::kNoPatternIndex,
+                p.index_final, p.transient.t_end, p.transient.steady ? "yes" : "NO",
+                p.index_steady_analytic, reduced::to_string(p.form).c_str(), p.index_max, p.t_half,
+                p.transient.max_volume_error, m.solver.cells, m.solver.rel_tol, m.solver.abs_tol,
+                p.wall_seconds);
+  out << b << "  solver statistics    " << reduced::to_string(p.transient.stats) << "\n"
+      << "  half-time pass       " << reduced::to_string(p.transient.half_time_stats) << "\n";
+}
+
+}  // namespace
+
+void add_predict_command(CLI::App& root) {
+  struct Options {
+    ModelOptions model;
+    bool json = false;
+    std::string output, plots;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = root.add_subcommand("predict",
+                                  "Reduced model: predict the band pattern (SLS/LSL), I_inf and "
+                                  "t_half from a drift table or the drift-curvature closure");
+  add_model_options(cmd, o->model);
+  cmd->add_flag("--json", o->json, "print pattern, I_inf, I_steady_analytic, t_half as JSON");
+  cmd->add_option("--output", o->output, "write c(x,t) and I(t) to this HDF5 file");
+  cmd->add_option("--plots", o->plots, "write <prefix>_profiles.png and <prefix>_index.png");
+  cmd->callback([o] {
+    const auto& m = o->model;
+    const reduced::Bed bed = reduced::make_bed(m.radius, m.fill);
+    const reduced::Transport t = transport_for(m, bed);
+    const reduced::Prediction p = reduced::predict(bed, t, m.large_fraction, m.solver);
+    if (o->json) print_json(std::cout, p, m);
+    else print_summary(std::cout, p, m);
+    if (!o->output.empty()) {
+      reduced::Attributes extra = {{"source", m.drift.empty() ? "closure" : m.drift},
+                                   {"cells", std::to_string(m.solver.cells)},
+                                   {"rel_tol", json_number(m.solver.rel_tol)},
+                                   {"git_revision", TUMBLER_GIT_REVISION}};
+      reduced::write_prediction_hdf5(o->output, p, bed, m.large_fraction, extra);
+    }
+    if (!o->plots.empty()) {
+      char title[160];
+      std::snprintf(title, sizeof title, "reduced model, R = %.3g m, f = %.2f, φ = %.2f", m.radius,
+                    m.fill, m.large_fraction);
+      reduced::plot_prediction(o->plots, p, title);
+    }
+  });
+}
+
+void add_phase_command(CLI::App& root) {
+  struct Axis {
+    std::string name;
+    std::pair<double, double> range;
+    int points = 21;
+  };
+  struct Options {
+    ModelOptions model;
+    Axis x{"curvature", {0.0, 0.2}, 21}, y{"surface-drift", {0.0, 0.1}, 21};
+    std::string output = "phase.png", csv;
+    int threads = 2;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = root.add_subcommand("phase", "Reduced model: phase diagram of pattern and I_inf "
+                                           "over two closure parameters");
+  add_model_options(cmd, o->model);
+  o->model.solver.keep_profiles = false;
+  const std::string axes = "curvature, surface-drift, deep-drift, small-exit, fill";
+  cmd->add_option("--x-axis", o->x.name, "parameter on x (" + axes + ")")->capture_default_str();
+  cmd->add_option("--x-range", o->x.range, "x range lo hi")->capture_default_str();
+  cmd->add_option("--x-points", o->x.points, "points on x")->check(CLI::Range(2, 400));
+  cmd->add_option("--y-axis", o->y.name, "parameter on y (" + axes + ")")->capture_default_str();
+  cmd->add_option("--y-range", o->y.range, "y range lo hi")->capture_default_str();
+  cmd->add_option("--y-points", o->y.points, "points on y")->check(CLI::Range(2, 400));
+  cmd->add_option("--output", o->output, "PNG picture")->capture_default_str();
+  cmd->add_option("--csv", o->csv, "also write the grid as CSV");
+  cmd->add_option("--threads", o->threads, "worker threads")->check(CLI::Range(1, 64));
+  cmd->callback([o] {
+    auto setter = [](const std::string& name) -> void (*)(ModelOptions&, double) {
+      if (name == "curvature") return [](ModelOptions& m, double v) { m.closure.curvature = v; };
+      if (name == "surface-drift") return [](ModelOptions& m, double v) { m.closure.surface_drift = v; };
+      if (name == "deep-drift") return [](ModelOptions& m, double v) { m.closure.deep_drift = v; };
+      if (name == "small-exit") return [](ModelOptions& m, double v) { m.closure.small_exit = v; };
+      if (name == "fill") return [](ModelOptions& m, double v) { m.fill = v; };
+      throw std::invalid_argument("axis = '" + name +
+                                  "' is unknown: allowed curvature, surface-drift, deep-drift, "
+                                  "small-exit, fill");
+    };
+    if (!o->model.drift.empty())
+      throw std::invalid_argument("phase works on the closure; --drift is not allowed here");
+    const auto set_x = setter(o->x.name), set_y = setter(o->y.name);
+    const int nx = o->x.points, ny = o->y.points;
+    std::vector<reduced::PhasePoint> points(static_cast<size_t>(nx * ny));
+    reduced::parallel_for(nx * ny, o->threads, [&](int k) {
+      ModelOptions m = o->model;
+      const int i = k % nx, j = k / nx;
+      const double xv = o->x.range.first + (o->x.range.second - o->x.range.first) * i / (nx - 1);
+      const double yv = o->y.range.first + (o->y.range.second - o->y.range.first) * j / (ny - 1);
+      set_x(m, xv);
+      set_y(m, yv);
+      const reduced::Bed bed = reduced::make_bed(m.radius, m.fill);
+      const auto p = reduced::predict(bed, reduced::closure_transport(bed, m.closure),
+                                      m.large_fraction, m.solver);
+      points[static_cast<size_t>(k)] = {xv, yv, p.index_final, reduced::to_string(p.pattern)};
+    });
+    std::ostringstream csv;
+    csv << o->x.name << "," << o->y.name << ",I_inf,pattern\n";
+    csv.precision(10);
+    int counts[4] = {0, 0, 0, 0};
+    for (const auto& q : points) {
+      csv << q.x << "," << q.y << "," << q.index << "," << q.pattern << "\n";
+      counts[q.pattern == "SLS" ? 0 : q.pattern == "LSL" ? 1 : q.pattern == "none" ? 2 : 3]++;
+    }
+    if (!o->csv.empty()) reduced::write_text_atomically(o->csv, csv.str());
+    char title[200];
+    std::snprintf(title, sizeof title, "reduced model phase diagram, f = %.2f, φ = %.2f",
+                  o->model.fill, o->model.large_fraction);
+    reduced::plot_phase_diagram(o->output, points, o->x.name, o->y.name, title);
+    std::cout << "phase diagram: " << nx * ny << " predictions: SLS " << counts[0] << ", LSL "
+              << counts[1] << ", none " << counts[2] << ", multi-band " << counts[3] << " -> "
+              << o->output << "\n";
+  });
+}
+
+void add_verify_reduced(CLI::App& verify_cmd) {
+  struct Options {
+    bool json = false;
+    std::string fault = "none", which = "all", study;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = verify_cmd.add_subcommand("reduced", "Reduced model against analytic results");
+  cmd->add_flag("--json", o->json, "print the report as JSON");
+  std::string faults;
+  for (const auto& f : reduced::fault_names()) faults += (faults.empty() ? "" : ", ") + f;
+  cmd->add_option("--inject-fault", o->fault, "break the scheme on purpose (" + faults + ")");
+  std::string cases = "all";
+  for (const auto& c : verify::reduced_case_names()) cases += ", " + c;
+  cmd->add_option("--case", o->which, "which case (" + cases + ")")->capture_default_str();
+  cmd->add_option("--study", o->study, "print a study instead: speed (speed against error, CSV)");
+  cmd->callback([o] {
+    if (o->study == "speed") {
+      verify::reduced_speed_study(std::cout);
+      return;
+    }
+    if (!o->study.empty())
+      throw std::invalid_argument("study = '" + o->study + "' is unknown: allowed speed");
+    verify::ReducedOptions opt;
+    opt.fault = reduced::parse_fault(o->fault);
+    const auto report = verify::run_reduced_case(o->which, opt);
+    if (o->json) report.print_json(std::cout);
+    else report.print_table(std::cout);
+    if (report.failures() > 0) exit_code() = 1;
+  });
+}
+
+}  // namespace app

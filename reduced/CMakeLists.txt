@@ -1,0 +1,29 @@
+# The reduced model: 1-D axial drift-curvature transport in a spherical tumbler (docs/reduced-model.md).
+add_library(reduced
+  src/gsl_util.cpp
+  src/geometry.cpp
+  src/drift_table.cpp
+  src/drift_table_hdf5.cpp
+  src/hdf5_util.cpp
+  src/closure.cpp
+  src/transport.cpp
+  src/discretisation.cpp
+  src/cvode_integrator.cpp
+  src/steady_state.cpp
+  src/transient.cpp
+  src/pattern.cpp
+  src/prediction.cpp
+  src/output.cpp
+  src/plot.cpp
+)
+target_include_directories(reduced PUBLIC include)
+if(TARGET hdf5::hdf5)
+  set(TUMBLER_HDF5_TARGET hdf5::hdf5)
+else()
+  set(TUMBLER_HDF5_TARGET ${HDF5_C_LIBRARIES})
+  target_include_directories(reduced SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+endif()
+target_link_libraries(reduced
+  PUBLIC SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixband_shared
+         SUNDIALS::sunlinsolband_shared
+  PRIVATE GSL::gsl ${TUMBLER_HDF5_TARGET} tumbler_warnings)

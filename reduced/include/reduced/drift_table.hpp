@@ -1,0 +1,51 @@
+// Per-pass drift tables (docs/reduced-model.md §4): per species, the mean and variance of the axial
+// displacement over one pass (flowing layer + fixed bed) against the entry position x, and the
+// pass period. Read from CSV or from the HDF5 group /drift the DEM writes; interpolated with GSL.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "reduced/transport.hpp"
+
+namespace reduced {
+
+struct DriftTable {
+  std::vector<double> x_m;
+  std::vector<double> mean_dx_small_m, mean_dx_large_m;
+  std::vector<double> var_dx_small_m2, var_dx_large_m2;
+  std::vector<double> pass_period_small_s, pass_period_large_s;  // both = pass_period_s if absent
+  std::vector<double> n_small, n_large;                          // empty when absent
+  std::string origin;                                            // file name, for messages
+};
+
+// Column names shared by the CSV header and the HDF5 datasets.
+inline constexpr const char* kRequiredColumns[] = {"x_m",
+                                                   "mean_dx_small_m",
+                                                   "mean_dx_large_m",
+                                                   "var_dx_small_m2",
+                                                   "var_dx_large_m2",
+                                                   "pass_period_s"};
+inline constexpr const char* kOptionalColumns[] = {"pass_period_small_s", "pass_period_large_s",
+                                                   "n_small", "n_large"};
+
+// Checks sizes (>= 2 rows), strictly increasing x, variances >= 0, periods > 0, counts >= 0;
+// errors name the column, the row and the allowed range.
+void validate(const DriftTable& table);
+
+DriftTable read_drift_csv(const std::string& path);
+DriftTable read_drift_hdf5(const std::string& path);  // group /drift, 1-D double datasets
+// Dispatches on the extension (.h5/.hdf5 → HDF5, anything else → CSV).
+DriftTable read_drift_table(const std::string& path);
+
+void write_drift_csv(const DriftTable& table, const std::string& path);
+void write_drift_hdf5(const DriftTable& table, const std::string& path);
+
+// Interpolated pass statistics: GSL Steffen splines (monotone between nodes, so a variance never
+// dips below its neighbouring samples; linear with two rows). A table with x >= 0 only is taken as
+// one half of a mirror-symmetric bed (means odd, the rest even). Beyond the first and last rows the
+// end values are held. Thread-safe: no GSL accelerator is shared.
+DriftSource interpolated_passes(const DriftTable& table);
+
+}  // namespace reduced

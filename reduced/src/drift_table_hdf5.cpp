@@ -1,0 +1,61 @@
+// The HDF5 form of a drift table: group /drift holding 1-D double datasets named like the CSV
+// columns (docs/reduced-model.md §4). This is the layout the DEM's run.h5 uses.
+#include <cstdio>
+#include <stdexcept>
+
+#include "hdf5_util.hpp"
+#include "reduced/drift_table.hpp"
+
+namespace reduced {
+
+DriftTable read_drift_hdf5(const std::string& path) {
+  const h5::Handle file = h5::open_file_read(path);
+  if (!h5::exists(file, "drift"))
+    throw std::invalid_argument(path + ": group /drift is missing");
+  const h5::Handle group(H5Gopen2(file.get(), "drift", H5P_DEFAULT), &H5Gclose, "open /drift");
+  const std::string where = path + ":/drift";
+  DriftTable t;
+  t.origin = where;
+  t.x_m = h5::read_vector(group, "x_m", where);
+  t.mean_dx_small_m = h5::read_vector(group, "mean_dx_small_m", where);
+  t.mean_dx_large_m = h5::read_vector(group, "mean_dx_large_m", where);
+  t.var_dx_small_m2 = h5::read_vector(group, "var_dx_small_m2", where);
+  t.var_dx_large_m2 = h5::read_vector(group, "var_dx_large_m2", where);
+  const auto common = h5::read_vector(group, "pass_period_s", where);
+  t.pass_period_small_s = h5::exists(group, "pass_period_small_s")
+                              ? h5::read_vector(group, "pass_period_small_s", where)
+                              : common;
+  t.pass_period_large_s = h5::exists(group, "pass_period_large_s")
+                              ? h5::read_vector(group, "pass_period_large_s", where)
+                              : common;
+  if (h5::exists(group, "n_small")) t.n_small = h5::read_vector(group, "n_small", where);
+  if (h5::exists(group, "n_large")) t.n_large = h5::read_vector(group, "n_large", where);
+  validate(t);
+  return t;
+}
+
+void write_drift_hdf5(const DriftTable& t, const std::string& path) {
+  validate(t);
+  const std::string tmp = path + ".partial";
+  {
+    const h5::Handle file = h5::create_file(tmp);
+    const h5::Handle group = h5::create_group(file, "drift");
+    h5::write_vector(group, "x_m", t.x_m);
+    h5::write_vector(group, "mean_dx_small_m", t.mean_dx_small_m);
+    h5::write_vector(group, "mean_dx_large_m", t.mean_dx_large_m);
+    h5::write_vector(group, "var_dx_small_m2", t.var_dx_small_m2);
+    h5::write_vector(group, "var_dx_large_m2", t.var_dx_large_m2);
+    std::vector<double> common(t.x_m.size());
+    for (size_t i = 0; i < common.size(); ++i)
+      common[i] = 0.5 * (t.pass_period_small_s[i] + t.pass_period_large_s[i]);
+    h5::write_vector(group, "pass_period_s", common);
+    h5::write_vector(group, "pass_period_small_s", t.pass_period_small_s);
+    h5::write_vector(group, "pass_period_large_s", t.pass_period_large_s);
+    if (!t.n_small.empty()) h5::write_vector(group, "n_small", t.n_small);
+    if (!t.n_large.empty()) h5::write_vector(group, "n_large", t.n_large);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+}  // namespace reduced

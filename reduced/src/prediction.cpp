@@ -1,0 +1,32 @@
+#include "reduced/prediction.hpp"
+
+#include <chrono>
+
+namespace reduced {
+
+Prediction predict(const Bed& bed, const Transport& transport, double large_fraction,
+                   const PredictionSettings& s) {
+  const auto start = std::chrono::steady_clock::now();
+  const FiniteVolumeModel model(bed, transport, s.cells, large_fraction, s.fault);
+  TransientOptions opt;
+  opt.rel_tol = s.rel_tol;
+  opt.abs_tol = s.abs_tol;
+  opt.keep_profiles = s.keep_profiles;
+  Prediction p;
+  p.transient = run_transient(model, opt);
+  const AnalyticSteadyState steady(bed, transport, large_fraction, s.steady_intervals);
+  p.index_final = p.transient.index_final;
+  p.index_steady_analytic = steady.index();
+  p.index_max = perfect_segregation_index(bed, large_fraction);
+  p.t_half = p.transient.t_half;
+  p.form = steady.form();
+  p.bands = count_bands(p.transient.final_state, large_fraction);
+  p.pattern = classify(p.index_final, p.bands);
+  for (int i = 0; i < model.size(); ++i) p.x_centres.push_back(model.grid().centre(i));
+  p.steady_analytic_on_cells = steady.on_grid(model.grid());
+  p.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return p;
+}
+
+}  // namespace reduced
