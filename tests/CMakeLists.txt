@@ -1,2 +1,3 @@
 add_subdirectory(dem)
 add_subdirectory(reduced)
+add_subdirectory(io)
