@@ -61,8 +61,9 @@ void add_model_options(CLI::App* cmd, ModelOptions& m) {
 
 reduced::Transport transport_for(const ModelOptions& m, const reduced::Bed& bed) {
   if (m.drift.empty()) return reduced::closure_transport(bed, m.closure);
-  return reduced::transport_from_passes(
-      reduced::interpolated_passes(reduced::read_drift_table(m.drift)));
+  const reduced::DriftTable table = reduced::read_drift_table(m.drift);
+  reduced::check_fits(table, bed);
+  return reduced::transport_from_passes(reduced::interpolated_passes(table));
 }
 
 std::string json_number(double v) {

@@ -197,6 +197,15 @@ void write_drift_csv(const DriftTable& t, const std::string& path) {
     throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
+void check_fits(const DriftTable& t, const Bed& bed) {
+  for (size_t i = 0; i < t.x_m.size(); ++i)
+    if (std::fabs(t.x_m[i]) > bed.radius)
+      throw std::invalid_argument(where(t) + ": column x_m row " + std::to_string(i + 1) + " = " +
+                                  format_value(t.x_m[i]) + " m is out of range: |x_m| must be <= " +
+                                  "the radius " + format_value(bed.radius) +
+                                  " m (x_m is in metres)");
+}
+
 DriftSource interpolated_passes(const DriftTable& table) {
   validate(table);
   DriftTable t = table;

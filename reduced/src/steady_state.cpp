@@ -38,7 +38,8 @@ std::string to_string(DiffusionForm f) {
 }
 
 AnalyticSteadyState::AnalyticSteadyState(const Bed& bed, const Transport& t,
-                                         double large_fraction, int intervals)
+                                         double large_fraction, int intervals,
+                                         bool force_quadrature)
     : bed_(bed), transport_(t), phi_(large_fraction) {
   require_open_unit("large-fraction", large_fraction);
   if (intervals < 16 || intervals % 2 != 0)
@@ -79,6 +80,7 @@ AnalyticSteadyState::AnalyticSteadyState(const Bed& bed, const Transport& t,
   if (diff <= 1e-12) form_ = DiffusionForm::common;
   else if (rmax - rmin <= 1e-10 * rmax) form_ = DiffusionForm::proportional, ratio_ = 0.5 * (rmin + rmax);
   else form_ = DiffusionForm::general;
+  if (force_quadrature) form_ = DiffusionForm::general, ratio_ = 1.0;
 
   // Ψ_S = ∫₀ˣ v/D_S by adaptive quadrature per fine interval, accumulated from the equator.
   psi_.assign(m + 1, 0.0);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "reduced/geometry.hpp"
 #include "reduced/transport.hpp"
 
 namespace reduced {
@@ -41,6 +42,9 @@ DriftTable read_drift_table(const std::string& path);
 
 void write_drift_csv(const DriftTable& table, const std::string& path);
 void write_drift_hdf5(const DriftTable& table, const std::string& path);
+
+// Refuses a table whose entry positions leave the sphere (|x_m| > R: millimetres by mistake?).
+void check_fits(const DriftTable& table, const Bed& bed);
 
 // Interpolated pass statistics: GSL Steffen splines (monotone between nodes, so a variance never
 // dips below its neighbouring samples; linear with two rows). A table with x >= 0 only is taken as

@@ -20,9 +20,10 @@ std::string to_string(DiffusionForm f);
 
 class AnalyticSteadyState {
  public:
-  // `intervals` of the fine quadrature grid on [−x_end, x_end] (even).
+  // `intervals` of the fine quadrature grid on [−x_end, x_end] (even). force_quadrature uses the
+  // ODE form even where a closed form applies (an independent check of the closed forms).
   AnalyticSteadyState(const Bed& bed, const Transport& t, double large_fraction,
-                      int intervals = 4096);
+                      int intervals = 4096, bool force_quadrature = false);
 
   // Closed forms: Ψ from the nearest node plus adaptive quadrature; ODE form: cubic Hermite in u.
   double concentration(double x) const;

@@ -1,0 +1,34 @@
+# Reduced model: unit and property tests (fast), verification cases and their fault twins (verify).
+tumbler_gtest(reduced_geometry_test SOURCES geometry_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
+tumbler_gtest(reduced_drift_table_test SOURCES drift_table_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
+tumbler_gtest(reduced_scheme_test SOURCES scheme_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
+tumbler_gtest(reduced_steady_state_test SOURCES steady_state_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
+tumbler_gtest(reduced_transient_property_test SOURCES transient_property_test.cpp LIBS reduced
+  LABEL fast TIMEOUT 300)
+tumbler_gtest(reduced_closure_pattern_test SOURCES closure_pattern_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
+
+if(TARGET tumbler)
+  # Every verification case on its own, and each case under each injected fault: it must fail.
+  foreach(case conservation steady-order manufactured symmetry hard-cases segregation)
+    tumbler_cli_test(reduced_verify_${case} ARGS verify reduced --case ${case} LABEL verify TIMEOUT 300)
+    foreach(fault flux-sign area-ignored jacobian-perturbed diffusion-halved)
+      tumbler_cli_test(reduced_verify_${case}_fault_${fault}
+        ARGS verify reduced --case ${case} --inject-fault ${fault} LABEL verify TIMEOUT 300 WILL_FAIL)
+    endforeach()
+  endforeach()
+  tumbler_cli_test(reduced_verify_json ARGS verify reduced --case symmetry --json LABEL verify TIMEOUT 120)
+
+  # The front end: closure and drift-table predictions, and bad input that must be refused.
+  tumbler_cli_test(reduced_predict_closure_json ARGS predict --fill 0.3 --json LABEL fast TIMEOUT 60)
+  tumbler_cli_test(reduced_predict_csv
+    ARGS predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/closure_f30.csv --radius 0.07 --fill 0.3
+    LABEL fast TIMEOUT 60)
+  tumbler_cli_test(reduced_predict_bad_fill ARGS predict --fill 1.3 LABEL fast TIMEOUT 60 WILL_FAIL)
+  tumbler_cli_test(reduced_predict_bad_fraction ARGS predict --large-fraction 0 LABEL fast TIMEOUT 60
+    WILL_FAIL)
+  tumbler_cli_test(reduced_predict_bad_table
+    ARGS predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/bad_negative_variance.csv
+    LABEL fast TIMEOUT 60 WILL_FAIL)
+  tumbler_cli_test(reduced_verify_unknown_fault ARGS verify reduced --inject-fault no-such-fault
+    LABEL fast TIMEOUT 60 WILL_FAIL)
+endif()
