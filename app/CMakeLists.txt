@@ -1,6 +1,7 @@
 add_executable(tumbler
   main.cpp
   cmd_collide.cpp
+  cmd_geometry.cpp
   cmd_verify.cpp
   cmd_predict.cpp
 )

@@ -3,3 +3,9 @@ tumbler_gtest(io_case_file_test SOURCES case_file_test.cpp LIBS dem LABEL fast T
 tumbler_gtest(io_case_roundtrip_test SOURCES case_roundtrip_test.cpp LIBS dem LABEL fast TIMEOUT 120)
 tumbler_gtest(io_run_file_test SOURCES run_file_test.cpp LIBS dem LABEL fast TIMEOUT 120)
 tumbler_gtest(io_pictures_test SOURCES pictures_test.cpp LIBS dem LABEL fast TIMEOUT 120)
+# The geometric reference at 50 % fill, against the closed form for a hemispherical bed: the
+# band boundary x* = 2 sin 10° R solves 3ξ − ξ³ = 1 (equal volumes), and eq. (1) then gives
+# I = ±0.4099776046… (docs/case-files.md).
+tumbler_cli_test(io_geometry_json ARGS geometry --fill 0.5 --json LABEL fast TIMEOUT 60)
+set_tests_properties(io_geometry_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"i_lsl\": 0\\.40997760[0-9]*,\n  \"i_sls\": -0\\.40997760")
