@@ -2,6 +2,7 @@ add_executable(tumbler
   main.cpp
   cmd_collide.cpp
   cmd_geometry.cpp
+  cmd_run.cpp
   cmd_verify.cpp
   cmd_predict.cpp
 )

@@ -171,7 +171,7 @@ double radial_segregation(const Particles& p, const FreeSurface& s, double layer
     const bool large = p.species[i] == kLarge;
     all += v;
     all_l += large ? v : 0;
-    if (s.depth(p.position(i)) < layer) {
+    if (s.depth(p.position(i)) - p.radius[i] < layer) {  // its top reaches the layer
       top += v;
       top_l += large ? v : 0;
     }

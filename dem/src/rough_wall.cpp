@@ -10,26 +10,6 @@
 
 namespace dem {
 
-RoughWall make_rough_wall(double R, double dw) {
-  if (!(R > 0.0)) throw std::invalid_argument("rough wall: radius must be > 0");
-  if (!(dw > 0.0 && dw < R)) throw std::invalid_argument("rough wall: d_w must be in (0, R)");
-  RoughWall w;
-  w.inner_radius = R;
-  w.particle_radius = 0.5 * dw;
-  w.centre_radius = R + 0.5 * dw;
-  const double rc = w.centre_radius;
-  const auto n = static_cast<std::size_t>(
-      std::llround(4.0 * std::numbers::pi * rc * rc / (std::sqrt(3.0) / 2.0 * dw * dw)));
-  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-  w.centres.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double x = 1.0 - 2.0 * (static_cast<double>(k) + 0.5) / static_cast<double>(n);
-    const double s = std::sqrt(1.0 - x * x), phi = golden * static_cast<double>(k);
-    w.centres.push_back(Vec3{x, s * std::cos(phi), s * std::sin(phi)} * rc);
-  }
-  return w;
-}
-
 namespace {
 
 // Nearest-centre queries on a uniform grid.
@@ -80,6 +60,65 @@ class Grid {
 };
 
 }  // namespace
+
+namespace {
+// Spreads the points towards a hexagonal packing of spacing d: every pair closer than d is
+// pushed apart along the sphere (Fibonacci points have the right density but cluster along
+// their spirals, leaving holes a small particle could pass).
+void relax(std::vector<Vec3>& pts, double rc, double d) {
+  std::vector<Vec3> move(pts.size());
+  for (int it = 0; it < 60; ++it) {
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
+    auto cell = [&](double v) { return static_cast<long>(std::floor(v / d)); };
+    auto pack = [](long a, long b, long c) {
+      return (static_cast<std::uint64_t>(a & 0x1FFFFF) << 42) |
+             (static_cast<std::uint64_t>(b & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(c & 0x1FFFFF);
+    };
+    for (std::size_t i = 0; i < pts.size(); ++i) cells[pack(cell(pts[i].x), cell(pts[i].y), cell(pts[i].z))].push_back(i);
+    std::fill(move.begin(), move.end(), Vec3{});
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const long cx = cell(pts[i].x), cy = cell(pts[i].y), cz = cell(pts[i].z);
+      for (long a = -1; a <= 1; ++a)
+        for (long b = -1; b <= 1; ++b)
+          for (long c = -1; c <= 1; ++c) {
+            const auto f = cells.find(pack(cx + a, cy + b, cz + c));
+            if (f == cells.end()) continue;
+            for (auto j : f->second) {
+              if (j == i) continue;
+              const Vec3 r = pts[i] - pts[j];
+              const double l = norm(r);
+              if (l < d && l > 0) move[i] += r * (0.25 * (d - l) / l);
+            }
+          }
+    }
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Vec3 q = pts[i] + move[i];
+      pts[i] = q * (rc / norm(q));
+    }
+  }
+}
+}  // namespace
+
+RoughWall make_rough_wall(double R, double dw) {
+  if (!(R > 0.0)) throw std::invalid_argument("rough wall: radius must be > 0");
+  if (!(dw > 0.0 && dw < R)) throw std::invalid_argument("rough wall: d_w must be in (0, R)");
+  RoughWall w;
+  w.inner_radius = R;
+  w.particle_radius = 0.5 * dw;
+  w.centre_radius = R + 0.5 * dw;
+  const double rc = w.centre_radius;
+  const auto n = static_cast<std::size_t>(
+      std::llround(4.0 * std::numbers::pi * rc * rc / (std::sqrt(3.0) / 2.0 * dw * dw)));
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  w.centres.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = 1.0 - 2.0 * (static_cast<double>(k) + 0.5) / static_cast<double>(n);
+    const double s = std::sqrt(1.0 - x * x), phi = golden * static_cast<double>(k);
+    w.centres.push_back(Vec3{x, s * std::cos(phi), s * std::sin(phi)} * rc);
+  }
+  relax(w.centres, rc, dw);
+  return w;
+}
 
 RoughWallStats rough_wall_stats(const RoughWall& w, std::size_t samples, unsigned seed) {
   RoughWallStats st;

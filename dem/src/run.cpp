@@ -189,9 +189,9 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
                      {"stable_dt", sim->law().stable_time_step()}, {"radius", c.radius},
                      {"scene", describe_scene(c, *sim)}};
     file.emplace(RunFile::create(o.output, o.force, attrs));
-    log << describe_scene(c, *sim);
+    log << describe_scene(c, *sim) << std::flush;
     if (o.bed_in.empty()) {
-      log << "settling " << c.settle_time << " s ...\n";
+      log << "settling " << c.settle_time << " s ...\n" << std::flush;
       const auto t0 = Clock::now();
       settle(*sim, c, [&](double frac) {
         if (o.progress) std::fprintf(stderr, "\r  settling %3.0f %%", 100 * frac);
@@ -221,6 +221,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   Simulation& S = *sim;
   const auto every = [&](double seconds) { return std::max<std::uint64_t>(1, std::llround(seconds / c.dt())); };
   const std::uint64_t total = std::llround(c.duration / c.dt());
+  const auto tk = [&](std::uint64_t k) { return static_cast<double>(k) * c.dt(); };
   const std::uint64_t k_series = every(c.series_interval), k_profile = every(c.profile_interval),
                       k_snap = every(c.snapshot_interval);
   const double dl = c.large.diameter, outer = c.radius + (c.wall == WallKind::rough ? c.wall_particle_diameter : 0.0);
@@ -238,12 +239,12 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     const double W = L.wall_work - st.ledger0.wall_work, D = L.dissipation() - st.ledger0.dissipation();
     const double dE = S.mechanical_energy() - st.energy0;
     auto& s = st.series;
-    s["time"].push_back(static_cast<double>(k) * c.dt());
+    s["time"].push_back(tk(k));
     s["segregation_index"].push_back(segregation_index(p, c.radius));
     s["angle_of_repose_deg"].push_back(fs_.valid ? fs_.angle_deg : NAN);
     s["flowing_layer_m"].push_back(flowing_layer_thickness(p, fs_, 0.5 * dl));
     s["surface_speed_m_s"].push_back(surface_velocity(p, fs_, dl));
-    s["radial_segregation"].push_back(radial_segregation(p, fs_, 2.0 * dl));
+    s["radial_segregation"].push_back(radial_segregation(p, fs_, 0.5 * c.small.diameter));
     s["wall_corotation"].push_back(wall_corotation(p, fs_, c.radius, dl, c.omega()));
     s["max_overlap"].push_back(S.max_overlap());
     s["outside"].push_back(static_cast<double>(outside));
@@ -263,17 +264,17 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     ++k;
     if (k % k_series == 0 || k == total) {
       if (!state_is_finite(S.particles()))
-        throw std::runtime_error("non-finite particle state at t = " + std::to_string(k * c.dt()) +
+        throw std::runtime_error("non-finite particle state at t = " + std::to_string(tk(k)) +
                                  " s of rotation; the last good checkpoint is " + ckpt);
       if (const std::size_t out = sample(k); out > 0)
         throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler at t = " +
-                                 std::to_string(k * c.dt()) + " s; the last good checkpoint is " + ckpt);
+                                 std::to_string(tk(k)) + " s; the last good checkpoint is " + ckpt);
     }
     if (k % k_profile == 0) {
       const auto prof = axial_profile(S.particles(), planes);
-      file->write_profile(k * c.dt(), prof.x, prof.c_small, prof.c_large);
+      file->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
     }
-    if (k % k_snap == 0) file->write_snapshot(S.steps(), k * c.dt(), S.particles(), free_particles_only());
+    if (k % k_snap == 0) file->write_snapshot(S.steps(), tk(k), S.particles(), free_particles_only());
     const auto now = Clock::now();
     if (o.progress && std::chrono::duration<double>(now - last_progress).count() > 2.0) {
       const double el = std::chrono::duration<double>(now - wall0).count();
@@ -281,7 +282,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       const double eta = el / static_cast<double>(k - start_step) * static_cast<double>(total - k);
       const auto& I = st.series["segregation_index"];
       std::fprintf(stderr, "\r  t = %7.3f / %g s   I = %+.4f   %.3g particle-steps/s   ETA %s   ",
-                   k * c.dt(), c.duration, I.empty() ? 0.0 : I.back(), rate, fmt_time(eta).c_str());
+                   tk(k), c.duration, I.empty() ? 0.0 : I.back(), rate, fmt_time(eta).c_str());
       last_progress = now;
     }
     if (std::chrono::duration<double>(now - last_ckpt).count() > c.checkpoint_wall_seconds) {
@@ -309,7 +310,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     else ++sum.small;
   }
   sum.simulated = t.empty() ? 0 : t.back();
-  sum.particle_steps_per_second = static_cast<double>(S.steps() - st.rotation_step0 - start_step) * nfree / wall_s;
+  sum.particle_steps_per_second = static_cast<double>(S.steps() - st.rotation_step0 - start_step) * static_cast<double>(nfree) / wall_s;
   sum.achieved_fill = st.achieved_fill;
   // Flow statistics after the first quarter turn (the start-up of the flow).
   const double t_flow = 0.25 * 60.0 / c.rpm;

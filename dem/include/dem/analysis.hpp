@@ -43,8 +43,9 @@ double flowing_layer_thickness(const Particles& p, const FreeSurface& s, double 
 // Mean downhill speed of the top layer (depth < one large diameter) near the centre.
 double surface_velocity(const Particles& p, const FreeSurface& s, double layer);
 
-// Radial segregation: the large particles' share of the solid volume within `layer` of the free
-// surface, over their share in the whole bed. 1 = mixed; > 1 large particles at the surface.
+// Radial segregation: the large particles' volume share among the particles whose top reaches
+// within `layer` of the free surface (those seen at the surface), over their share in the whole
+// bed. About 1 when mixed; > 1 when large particles ride the surface.
 double radial_segregation(const Particles& p, const FreeSurface& s, double layer);
 
 // Mean angular velocity about x of the particles within `layer` of the wall (radius R) and more

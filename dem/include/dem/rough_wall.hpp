@@ -17,8 +17,9 @@ struct RoughWall {
   std::vector<Vec3> centres;
 };
 
-// N = round(4π R_c² / ((√3/2) d_w²)) centres on a Fibonacci lattice (the area per centre of a
-// hexagonal close packing of spacing d_w), so neighbours sit about d_w apart.
+// Centres on a Fibonacci lattice, N = round(0.8 · 4π R_c² / ((√3/2) d_w²)): the 0.8 makes the
+// mean nearest-neighbour distance d_w (the lattice is less regular than a hexagonal packing,
+// whose area per centre is (√3/2) d_w²), so neighbours touch.
 RoughWall make_rough_wall(double inner_radius, double wall_particle_diameter);
 
 struct RoughWallStats {

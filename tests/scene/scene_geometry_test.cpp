@@ -1,0 +1,157 @@
+// The tumbler scene's geometry and analysis against exact results: the rough wall's layer,
+// the segregation index of perfect three-band beds against the analytic I_max(f, φ), the
+// plane-intersection profile of known configurations, and the settled test.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "dem/analysis.hpp"
+#include "dem/filling.hpp"
+#include "dem/rough_wall.hpp"
+#include "dem/run.hpp"
+#include "reduced/geometry.hpp"
+
+using dem::Vec3;
+
+TEST(RoughWall, IsACloselyPackedMonolayerWithNoHoleAFlowingParticleFitsThrough) {
+  for (double dw : {1.5e-3, 2e-3, 4e-3}) {
+    const auto w = dem::make_rough_wall(0.035, dw);
+    const auto st = dem::rough_wall_stats(w);
+    // Centres at R + d_w/2: the inner envelope is the tumbler radius.
+    for (const Vec3& c : w.centres) ASSERT_NEAR(norm(c), 0.035 + dw / 2, 1e-12);
+    // Neighbours touch or overlap slightly (a relaxed Fibonacci lattice is jammed, not
+    // hexagonal: measured mean spacing 0.91–0.92 d_w).
+    EXPECT_GT(st.nearest_mean / dw, 0.85) << "d_w = " << dw;
+    EXPECT_LE(st.nearest_max / dw, 1.0) << "d_w = " << dw;
+    EXPECT_GT(st.nearest_min / dw, 0.8);
+    EXPECT_GT(st.coverage, 0.85);  // hexagonal close packing: 0.907
+    // Hexagonal packing leaves holes of (1/√3 − 1/2) d_w = 0.077 d_w; the lattice's defects more.
+    EXPECT_GT(st.largest_hole_radius, 0.07 * dw);
+    EXPECT_LT(st.largest_hole_radius, 0.25 * dw);
+    // The smallest flowing particle (2 mm − 5 %) cannot pass: its radius exceeds every hole.
+    EXPECT_LT(st.largest_hole_radius, 0.95e-3) << "d_w = " << dw;
+  }
+}
+
+namespace {
+// A bed of equal spheres on a cubic lattice filling the sphere below the flat free surface at
+// fill f, a share φ labelled large: at the poles (perfect LSL) or at the equator (perfect SLS).
+dem::Particles perfect_bands(double R, double f, double phi, double d, bool lsl) {
+  const auto bed = reduced::make_bed(R, f);
+  std::vector<Vec3> pts;
+  const int m = static_cast<int>(R / d) + 1;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = -m; k <= m; ++k) {
+        const Vec3 q{(i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d};
+        if (norm(q) < R && q.z < bed.surface_height) pts.push_back(q);
+      }
+  std::sort(pts.begin(), pts.end(), [&](const Vec3& a, const Vec3& b) {
+    return lsl ? std::fabs(a.x) > std::fabs(b.x) : std::fabs(a.x) < std::fabs(b.x);
+  });
+  // Sorted towards the band of large particles: the poles for LSL, the equator for SLS.
+  const auto n_large = static_cast<std::size_t>(std::llround(phi * static_cast<double>(pts.size())));
+  dem::Particles p;
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    p.add(pts[k], 0.5 * d, 1000.0, k < n_large ? dem::kLarge : dem::kSmall);
+  return p;
+}
+}  // namespace
+
+TEST(SegregationIndex, PerfectBandsMatchTheGeometricLimit) {
+  const double R = 0.035, d = 0.5e-3;  // lattice error O(d/R)
+  for (double f : {0.1, 0.3, 0.5, 0.7}) {
+    for (double phi : {0.5, 0.3}) {
+      const auto bed = reduced::make_bed(R, f);
+      const double lsl = dem::segregation_index(perfect_bands(R, f, phi, d, true), R);
+      const double sls = dem::segregation_index(perfect_bands(R, f, phi, d, false), R);
+      EXPECT_NEAR(lsl, reduced::perfect_segregation_index(bed, phi), 4 * d / R) << "f " << f << " phi " << phi;
+      EXPECT_NEAR(sls, -reduced::perfect_segregation_index(bed, 1 - phi), 4 * d / R) << "f " << f << " phi " << phi;
+    }
+  }
+  EXPECT_NEAR(reduced::perfect_segregation_index(reduced::make_bed(R, 0.5), 0.5), 0.41, 0.01);
+}
+
+TEST(SegregationIndex, MixedBedIsNearZeroAndSignsAreThePapers) {
+  dem::Particles p;
+  p.add({0.02, 0, 0}, 1e-3, 1000, dem::kLarge);   // large at the pole...
+  p.add({0.0, 0, 0}, 1e-3, 1000, dem::kSmall);    // ...small at the equator: LSL, I > 0
+  EXPECT_NEAR(dem::segregation_index(p, 0.04), 0.5, 1e-12);
+  p.x[0] = 0.0;
+  p.x[1] = -0.02;
+  EXPECT_NEAR(dem::segregation_index(p, 0.04), -0.5, 1e-12);
+}
+
+TEST(AxialProfile, PlaneIntersectionIsExact) {
+  // A small sphere (r = 1 mm) at x = 0 and a large one (r = 2 mm) at x = 1.5 mm.
+  dem::Particles p;
+  p.add({0, 0, 0}, 1e-3, 1000, dem::kSmall);
+  p.add({1.5e-3, 0.01, 0}, 2e-3, 1000, dem::kLarge);
+  const std::vector<double> planes{-1.5e-3, -0.5e-3, 0.5e-3, 0.9e-3, 2.0e-3, 3.4e-3, 3.6e-3};
+  const auto prof = dem::axial_profile(p, planes);
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    const double x = planes[k];
+    const double as = std::max(0.0, 1e-6 - x * x) * std::numbers::pi;
+    const double al = std::max(0.0, 4e-6 - (x - 1.5e-3) * (x - 1.5e-3)) * std::numbers::pi;
+    if (as + al == 0) {
+      EXPECT_TRUE(std::isnan(prof.c_small[k]));
+      continue;
+    }
+    EXPECT_NEAR(prof.c_small[k], as / (as + al), 1e-12) << "x = " << x;
+    EXPECT_NEAR(prof.c_large[k], al / (as + al), 1e-12) << "x = " << x;
+    EXPECT_NEAR(prof.solid_area[k], as + al, 1e-18);
+  }
+}
+
+TEST(AxialProfile, LatticeBedGivesTheBandProfile) {
+  // Perfect LSL bands: pure small inside |x| < x*, pure large outside (away from the boundary).
+  const double R = 0.035;
+  const auto p = perfect_bands(R, 0.5, 0.5, 1e-3, true);
+  const auto prof = dem::axial_profile(p, dem::uniform_planes(-R, R, 70));
+  double x_star = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.species[i] == dem::kSmall) x_star = std::max(x_star, std::fabs(p.x[i]));
+  for (std::size_t k = 0; k < prof.x.size(); ++k) {
+    if (std::isnan(prof.c_large[k])) continue;
+    if (std::fabs(prof.x[k]) < x_star - 1.5e-3) {
+      EXPECT_EQ(prof.c_large[k], 0.0);
+    }
+    if (std::fabs(prof.x[k]) > x_star + 1.5e-3) {
+      EXPECT_EQ(prof.c_large[k], 1.0);
+    }
+  }
+}
+
+TEST(FillingAndSurface, LooseBedHasTheCaseCountsAndTheFillFormulaInverts) {
+  dem::Case c;
+  c.radius = 0.035;
+  const auto n = dem::bed_counts(c);
+  EXPECT_NEAR(static_cast<double>(n.small), 3849, 40);  // ../shared/peers: 3849 + 481
+  EXPECT_NEAR(static_cast<double>(n.large), 481, 5);
+  const auto bed = dem::fill_loose_bed(c, 3);
+  std::size_t s = 0, l = 0;
+  for (std::size_t i = 0; i < bed.size(); ++i) (bed.species[i] == dem::kLarge ? l : s)++;
+  EXPECT_EQ(s, n.small);
+  EXPECT_EQ(l, n.large);
+  for (std::size_t i = 0; i < bed.size(); ++i) ASSERT_LT(norm(bed.position(i)) + bed.radius[i], c.radius);
+  for (double f : {0.1, 0.3, 0.5, 0.7})
+    EXPECT_NEAR(dem::fill_below(reduced::make_bed(0.035, f).surface_height, 0.035), f, 1e-9);
+}
+
+TEST(SettledTest, ConstantWithNoiseIsSettledARampIsNot) {
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<double> t, flat, ramp;
+  for (int k = 0; k < 2000; ++k) {
+    t.push_back(0.05 * k);
+    flat.push_back(-0.2 + noise(rng));
+    ramp.push_back(-0.2 + 0.002 * t.back() + noise(rng));
+  }
+  const auto a = dem::settled_test(t, flat, 50.0), b = dem::settled_test(t, ramp, 50.0);
+  EXPECT_TRUE(a.settled);
+  EXPECT_NEAR(a.i_inf, -0.2, 3 * a.i_inf_error + 1e-3);
+  EXPECT_FALSE(b.settled);  // I rose by 0.1 over the window, fluctuation 0.01 + 0.1/√12
+}
