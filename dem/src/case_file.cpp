@@ -63,7 +63,7 @@ bool valid_name(const std::string& s) {
   return true;
 }
 
-constexpr double kMaxLargeOverRadius = 0.2;  // largest particle ≤ R/5 (a bed of a few layers)
+constexpr double kMaxLargeOverRadius = 0.25;  // largest particle ≤ R/4: a bed several layers deep
 constexpr double kShareTolerance = 1e-9;
 
 Species read_species(TableReader t, const std::string& name) {
@@ -94,7 +94,7 @@ void check_cross_keys(const Case& c, const toml::table& root, Diagnostics& diag)
     diag.add(large_node, "particles.large.d_mm = " + mm_text(c.large.diameter) +
                              ": the largest particle, d (1 + polydispersity) = " +
                              short_text(largest * 1e3) +
-                             " mm, must be at most tumbler.radius_m / 5 = " +
+                             " mm, must be at most tumbler.radius_m / 4 = " +
                              short_text(c.radius * kMaxLargeOverRadius * 1e3) + " mm");
   const double dt = c.dt();
   const std::pair<const char*, double> intervals[] = {

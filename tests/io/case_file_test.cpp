@@ -98,7 +98,7 @@ std::vector<BadCase> bad_cases() {
        {"particles.large.polydispersity = 0.7", "[0, 0.5)"}},
       {"large particle too big for the tumbler",
        with("d_mm = 4", "d_mm = 8", with("radius_m = 0.035", "radius_m = 0.02")),
-       {"particles.large.d_mm = 8", "tumbler.radius_m / 5 = 4 mm"}},
+       {"particles.large.d_mm = 8", "tumbler.radius_m / 4 = 5 mm"}},
       {"rough wall without d_w", with("wall = \"smooth\"", rough),
        {"tumbler.wall_particle_d_mm", "missing", "[0.1, 10]"}},
       {"smooth wall with d_w", with("wall = \"smooth\"", "wall = \"smooth\"\nwall_particle_d_mm = 2"),

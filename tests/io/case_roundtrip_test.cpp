@@ -37,7 +37,7 @@ rc::Gen<dem::Case> valid_case() {
     c.mu = *real(0.0, 10.0);
     c.packing_fraction = *real(0.3, 0.74);
     c.small.diameter = *diameter_from_mm(0.1, 1.9);
-    c.large.diameter = *diameter_from_mm(2.0, 3.5);  // ≤ R/5 with p < 0.14 for R ≥ 2 cm
+    c.large.diameter = *diameter_from_mm(2.0, 3.5);  // ≤ R/4 with p < 0.14 for R ≥ 2 cm
     c.small.polydispersity = *real(0.0, 0.49);
     c.large.polydispersity = *real(0.0, 0.14);
     c.small.volume_share = *real(0.01, 0.99);
