@@ -38,7 +38,13 @@ TransientResult run_transient(const FiniteVolumeModel& model, const TransientOpt
     const double t = fixed ? opt.sample_times[k]
                            : scale * opt.first_sample *
                                  std::pow(10.0, k / double(opt.samples_per_decade));
-    solver.advance(t);
+    try {
+      solver.advance(t);
+    } catch (const std::runtime_error& e) {
+      if (opt.throw_on_failure) throw;
+      r.failure = e.what();
+      break;
+    }
     std::copy(solver.y(), solver.y() + n, c.begin());
     record(t, c);
     double change = 0.0;
@@ -54,7 +60,7 @@ TransientResult run_transient(const FiniteVolumeModel& model, const TransientOpt
   r.index_final = r.index.back();
 
   r.t_half = std::numeric_limits<double>::quiet_NaN();
-  if (opt.find_half_time && r.index_final != 0.0) {
+  if (opt.find_half_time && r.index_final != 0.0 && r.failure.empty()) {
     // Second pass from t = 0 to the first upward crossing of sign(I_inf)·(I − I_inf/2).
     const double target = 0.5 * r.index_final, sign = r.index_final > 0.0 ? 1.0 : -1.0;
     CvodeBdf again(model, c0.data(), 0.0, opt.rel_tol, opt.abs_tol);

@@ -23,12 +23,19 @@ if(TARGET tumbler)
   tumbler_cli_test(reduced_predict_csv
     ARGS predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/closure_f30.csv --radius 0.07 --fill 0.3
     LABEL fast TIMEOUT 60)
-  tumbler_cli_test(reduced_predict_bad_fill ARGS predict --fill 1.3 LABEL fast TIMEOUT 60 WILL_FAIL)
-  tumbler_cli_test(reduced_predict_bad_fraction ARGS predict --large-fraction 0 LABEL fast TIMEOUT 60
-    WILL_FAIL)
-  tumbler_cli_test(reduced_predict_bad_table
-    ARGS predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/bad_negative_variance.csv
-    LABEL fast TIMEOUT 60 WILL_FAIL)
-  tumbler_cli_test(reduced_verify_unknown_fault ARGS verify reduced --inject-fault no-such-fault
-    LABEL fast TIMEOUT 60 WILL_FAIL)
+  # Bad input must be refused with a message naming the key, the value and the range.
+  function(reduced_refuses name regex)
+    add_test(NAME ${name} COMMAND tumbler ${ARGN})
+    set_tests_properties(${name} PROPERTIES LABELS fast TIMEOUT 60 PASS_REGULAR_EXPRESSION "${regex}")
+  endfunction()
+  reduced_refuses(reduced_predict_bad_fill "fill = 1.3 is out of range: must lie in the open interval \\(0, 1\\)"
+    predict --fill 1.3)
+  reduced_refuses(reduced_predict_bad_fraction "large-fraction = 0 is out of range"
+    predict --large-fraction 0)
+  reduced_refuses(reduced_predict_bad_table "column var_dx_small_m2 row 2 = -9e-06 is out of range: must be finite and >= 0"
+    predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/bad_negative_variance.csv)
+  reduced_refuses(reduced_predict_table_in_mm "x_m row 2 = 20 m is out of range"
+    predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/bad_millimetres.csv)
+  reduced_refuses(reduced_verify_unknown_fault "inject-fault = 'no-such-fault' is unknown"
+    verify reduced --inject-fault no-such-fault)
 endif()

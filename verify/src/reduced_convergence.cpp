@@ -109,7 +109,11 @@ void reduced_manufactured_case(Report& r, const ReducedOptions& o) {
     opt.abs_tol = kVerifyAbsTol;
     opt.find_half_time = false;
     opt.keep_profiles = false;
+    opt.throw_on_failure = false;
     const TransientResult tr = run_transient(model, opt);
+    if (!tr.failure.empty())
+      r.add_property(group, "N=" + std::to_string(n) + ": integration completed (" + tr.failure + ")",
+                     false, "CVODE BDF reached the end of the run");
     double em = 0.0, e1 = 0.0, wt = 0.0, ep = 0.0;
     for (int i = 0; i < n; ++i) {
       const double e = std::fabs(tr.final_state[i] - mean[i]);

@@ -54,6 +54,7 @@ CaseRun run_to_steady(const Bed& bed, const Transport& t, double phi, int cells,
   opt.abs_tol = kVerifyAbsTol;
   opt.find_half_time = find_half_time;
   opt.keep_profiles = false;
+  opt.throw_on_failure = false;  // a solver failure is a failed row, and the other rows still run
   CaseRun run;
   run.transient = run_transient(model, opt);
   run.discrete_steady = discrete_steady_state(bed, t, cells, phi);
@@ -65,6 +66,9 @@ CaseRun run_to_steady(const Bed& bed, const Transport& t, double phi, int cells,
 void add_run_checks(Report& r, const std::string& group, const std::string& label,
                     const CaseRun& run) {
   const auto& tr = run.transient;
+  r.add_property(group, label + ": integration completed" +
+                            (tr.failure.empty() ? std::string() : " (" + tr.failure + ")"),
+                 tr.failure.empty(), "CVODE BDF reached the end of the run");
   r.add(group, label + ": large volume, max rel. change", tr.max_volume_error, 0.0,
         kConservationTol, "conservation of ∫A c dx (flux form, J = 0 at the ends)");
   // The semi-discrete scheme is invariant on [0, 1] exactly (tests/reduced/scheme_test.cpp); the

@@ -4,6 +4,7 @@
 // root finder on a second pass.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "reduced/cvode_integrator.hpp"
@@ -27,6 +28,8 @@ struct TransientOptions {
   bool keep_profiles = true;
   // If not empty: sample exactly at these times (increasing) and stop after the last one.
   std::vector<double> sample_times;
+  // false: a CVODE failure ends the run early and is reported in `failure` instead of thrown.
+  bool throw_on_failure = true;
 };
 
 struct TransientResult {
@@ -43,6 +46,7 @@ struct TransientResult {
   double t_half = 0.0;                  // first time I reaches I_inf/2 (NaN if I_inf = 0)
   SolverStats stats;                    // main pass
   SolverStats half_time_stats;          // root-finding pass
+  std::string failure;                  // CVODE's message if the run ended early (else empty)
 };
 
 TransientResult run_transient(const FiniteVolumeModel& model, const TransientOptions& options);
