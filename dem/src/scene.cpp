@@ -60,7 +60,7 @@ void settle(Simulation& sim, const Case& c, const std::function<void(double)>& p
     const auto steps = static_cast<long>(std::ceil(st.seconds / st.dt));
     for (long k = 0; k < steps; ++k) {
       sim.step();
-      if (progress && k % 2000 == 0) progress((done + k * st.dt) / total);
+      if (progress && k % 2000 == 0) progress((done + static_cast<double>(k) * st.dt) / total);
     }
     done += st.seconds;
   }

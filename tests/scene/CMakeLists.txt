@@ -1,1 +1,7 @@
 tumbler_gtest(scene_geometry_test SOURCES scene_geometry_test.cpp LIBS dem reduced LABEL fast TIMEOUT 120)
+
+add_test(NAME scene_resume_after_kill
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:tumbler>
+          ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume.toml)
+set_tests_properties(scene_resume_after_kill PROPERTIES LABELS verify TIMEOUT 600)
+tumbler_gtest(scene_run_test SOURCES scene_run_test.cpp LIBS dem LABEL verify TIMEOUT 900)

@@ -1,0 +1,111 @@
+// The tumbler scene in motion, at the CI tier (R = 2.5 cm, Δt_c = 5·10⁻⁴ s, Δt = Δt_c/20, a
+// softer contact than the paper's; the long tier runs the paper's settings): filling reaches the
+// requested fill, the energy budget closes at the order the integrator allows, and a short run of
+// about 1600 particles flows continuously and segregates radially.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem/analysis.hpp"
+#include "dem/filling.hpp"
+#include "dem/run.hpp"
+#include "dem/scene.hpp"
+
+namespace {
+
+dem::Case ci_case(dem::WallKind wall, double dt_ratio = 20.0) {
+  dem::Case c;
+  c.name = "ci";
+  c.radius = 0.025;
+  c.fill = 0.30;
+  c.wall = wall;
+  c.wall_particle_diameter = 2e-3;
+  c.contact.collision_time = 5e-4;
+  c.dt_ratio = dt_ratio;
+  c.settle_time = 0.5;
+  return c;
+}
+
+dem::Simulation settled(const dem::Case& c) {
+  auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 11));
+  dem::settle(sim, c);
+  return sim;
+}
+
+}  // namespace
+
+TEST(TumblerScene, SettledBedReachesTheRequestedFill) {
+  // Tolerance: the counts assume a packing fraction of 0.6; random packings of this mixture
+  // settle at 0.58–0.64 (±5 % of f), and the fitted surface is rough on the scale d/R.
+  for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
+    const auto c = ci_case(wall);
+    const auto sim = settled(c);
+    const auto s = dem::fit_free_surface(sim.particles(), c.radius);
+    ASSERT_TRUE(s.valid);
+    EXPECT_LT(std::fabs(s.angle_deg), 3.0);  // at rest the surface is level
+    EXPECT_NEAR(dem::fill_below(s.z0, c.radius), c.fill, 0.03);
+    EXPECT_LT(sim.kinetic_energy(), 1e-9);
+  }
+}
+
+namespace {
+// Rotates for `seconds` and returns the largest |E − E0 − (W − D)| / W after the first 0.2 s.
+double budget_residual(const dem::Case& c, double seconds) {
+  auto sim = settled(c);
+  dem::start_rotation(sim, c);
+  sim.set_energy_tracking(true);
+  const double e0 = sim.mechanical_energy();
+  double worst = 0.0;
+  const auto steps = static_cast<long>(seconds / c.dt());
+  for (long k = 1; k <= steps; ++k) {
+    sim.step();
+    if (k % 200 != 0 || static_cast<double>(k) * c.dt() < 0.2) continue;
+    const auto& L = sim.energy_ledger();
+    const double res = (sim.mechanical_energy() - e0 - L.wall_work + L.dissipation()) / L.wall_work;
+    worst = std::max(worst, std::fabs(res));
+  }
+  return worst;
+}
+}  // namespace
+
+TEST(TumblerScene, EnergyBudgetClosesAtFirstOrderInTheTimeStep) {
+  // Work and dissipation are summed with the half-step velocities the forces see, which lag the
+  // impulse they weigh by Δt/2: the budget closes to O(Δt/Δt_c) (measured 3–4 h); stated
+  // tolerance 5h, and halving Δt must halve the residual.
+  const auto coarse = ci_case(dem::WallKind::smooth, 20.0), fine = ci_case(dem::WallKind::smooth, 40.0);
+  const double r20 = budget_residual(coarse, 0.8), r40 = budget_residual(fine, 0.8);
+  EXPECT_LT(r20, 5.0 / 20.0);
+  EXPECT_LT(r40, 5.0 / 40.0);
+  EXPECT_GT(r40 / r20, 0.3) << r20 << " " << r40;
+  EXPECT_LT(r40 / r20, 0.7) << r20 << " " << r40;
+}
+
+TEST(TumblerScene, ShortRunFlowsContinuouslyAndSegregatesRadially) {
+  const auto c = ci_case(dem::WallKind::rough);
+  auto sim = settled(c);
+  dem::start_rotation(sim, c);
+  const auto steps = static_cast<long>(4.0 / c.dt());
+  double radial = 0, speed_min = INFINITY, speed_sum = 0, layer_sum = 0;
+  int n_late = 0, n_flow = 0;
+  for (long k = 1; k <= steps; ++k) {
+    sim.step();
+    if (k % 400 != 0 || static_cast<double>(k) * c.dt() < 1.0) continue;  // after a quarter turn
+    const auto s = dem::fit_free_surface(sim.particles(), c.radius);
+    const double u = dem::surface_velocity(sim.particles(), s, c.large.diameter);
+    speed_min = std::min(speed_min, u);
+    speed_sum += u;
+    layer_sum += dem::flowing_layer_thickness(sim.particles(), s, 0.5 * c.large.diameter);
+    ++n_flow;
+    if (static_cast<double>(k) * c.dt() >= 3.0) {
+      radial += dem::radial_segregation(sim.particles(), s, 0.5 * c.small.diameter);
+      ++n_late;
+    }
+  }
+  // Continuous flow: the surface never stops (slumping would bring it to rest between
+  // avalanches), and there is a flowing layer a few particles deep.
+  EXPECT_GT(speed_min, 0.2 * speed_sum / n_flow);
+  EXPECT_GT(layer_sum / n_flow, c.small.diameter);
+  EXPECT_LT(layer_sum / n_flow, 0.5 * c.radius);
+  // Radial segregation: large particles over-represented at the surface over the last second.
+  EXPECT_GT(radial / n_late, dem::kRadialThreshold);
+}
