@@ -11,3 +11,4 @@ set_tests_properties(io_geometry_json PROPERTIES
   PASS_REGULAR_EXPRESSION "\"i_lsl\": 0\\.40997760[0-9]*,\n  \"i_sls\": -0\\.40997760")
 tumbler_gtest(io_shipped_cases_test SOURCES shipped_cases_test.cpp LIBS dem LABEL fast TIMEOUT 60)
 target_compile_definitions(io_shipped_cases_test PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+tumbler_gtest(io_crash_test SOURCES crash_test.cpp LIBS dem LABEL fast TIMEOUT 60)
