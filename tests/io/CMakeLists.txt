@@ -12,3 +12,9 @@ set_tests_properties(io_geometry_json PROPERTIES
 tumbler_gtest(io_shipped_cases_test SOURCES shipped_cases_test.cpp LIBS dem LABEL fast TIMEOUT 60)
 target_compile_definitions(io_shipped_cases_test PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 tumbler_gtest(io_crash_test SOURCES crash_test.cpp LIBS dem LABEL fast TIMEOUT 60)
+add_test(NAME io_run_refuses_bad_case
+  COMMAND ${CMAKE_COMMAND} -DTUMBLER=$<TARGET_FILE:tumbler>
+          -DCASE=${CMAKE_SOURCE_DIR}/cases/ci-smooth.toml
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_refuses_bad_case
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_refuses_bad_case.cmake)
+set_tests_properties(io_run_refuses_bad_case PROPERTIES LABELS fast TIMEOUT 60)
