@@ -36,7 +36,10 @@ PassStatistics closure_passes(const Bed& bed, const ClosureParameters& p, double
 
 Transport closure_transport(const Bed& bed, const ClosureParameters& p) {
   validate(p);
-  return transport_from_passes([bed, p](double x) { return closure_passes(bed, p, x); });
+  Transport t = transport_from_passes([bed, p](double x) { return closure_passes(bed, p, x); });
+  // Equal spreads and a common pass period make D_L ≡ D_S: the Kramers–Moyal term is exactly 0.
+  if (p.sigma_small == p.sigma_large) t.kramers_moyal = false;
+  return t;
 }
 
 }  // namespace reduced

@@ -96,7 +96,7 @@ void plot_prediction(const std::string& prefix, const Prediction& p, const std::
            << "title 'analytic steady state'\n";
   }
   run_gnuplot(dir,
-              "set title '" + title + "'\nset xlabel 'x [m] (0 = equator)'\n"
+              "set title '" + title + "' noenhanced\nset xlabel 'x [m] (0 = equator)'\n"
               "set ylabel 'c, large-particle fraction'\nset yrange [-0.02:1.02]\nset key outside\n" +
                   labels.str(),
               prefix + "_profiles.png");
@@ -104,12 +104,13 @@ void plot_prediction(const std::string& prefix, const Prediction& p, const std::
   std::snprintf(summary, sizeof summary, "I_inf = %.4f, t_half = %.4g s, pattern %s",
                 p.index_final, p.t_half, to_string(p.pattern).c_str());
   run_gnuplot(dir,
-              "set title '" + title + "\\n" + summary +
-                  "'\nset logscale x\nset xlabel 't [s]'\nset ylabel 'I (paper eq. 1)'\n"
-                  "set key bottom left\nset grid\nplot '" + dir.file("index.dat") +
+              "set title \"" + title + "\\n" + summary +
+                  "\" noenhanced\nset logscale x\nset xlabel 't [s]'\nset ylabel 'I (paper eq. 1)'\n"
+                  "set key center left\nset grid\nplot '" + dir.file("index.dat") +
                   "' with lines lw 2 title 'I(t)', " + std::to_string(p.index_steady_analytic) +
                   " dt 2 lc 'black' title 'analytic steady I', " + std::to_string(p.index_max) +
-                  " dt 3 lc 'red' title 'I_{max}(f,φ)'\n",
+                  " dt 3 lc 'red' title 'I_max(f,φ)' noenhanced, " + std::to_string(p.index_min) +
+                  " dt 3 lc 'blue' title '−I_max(f,1−φ)' noenhanced\n",
               prefix + "_index.png");
 }
 
@@ -130,7 +131,7 @@ void plot_phase_diagram(const std::string& path, const std::vector<PhasePoint>& 
     for (const auto& q : points) l << q.x << ' ' << q.y << " \"" << q.pattern << "\"\n";
   }
   run_gnuplot(dir,
-              "set title '" + title + "'\nset xlabel '" + x_label + "'\nset ylabel '" + y_label +
+              "set title '" + title + "' noenhanced\nset xlabel '" + x_label + "'\nset ylabel '" + y_label +
                   "'\nset palette defined (-0.45 'blue', 0 'white', 0.45 'red')\n"
                   "set cbrange [-0.45:0.45]\nset cblabel 'I_{inf} (> 0 LSL, < 0 SLS)'\n"
                   "set view map\nset pm3d map corners2color c1\n"

@@ -18,6 +18,7 @@ Prediction predict(const Bed& bed, const Transport& transport, double large_frac
   p.index_final = p.transient.index_final;
   p.index_steady_analytic = steady.index();
   p.index_max = perfect_segregation_index(bed, large_fraction);
+  p.index_min = -perfect_segregation_index(bed, 1.0 - large_fraction);
   p.t_half = p.transient.t_half;
   p.form = steady.form();
   p.bands = count_bands(p.transient.final_state, large_fraction);

@@ -24,7 +24,8 @@ struct Prediction {
   int bands = 0;
   double index_final = 0.0;            // I_inf
   double index_steady_analytic = 0.0;  // I of the analytic steady state
-  double index_max = 0.0;              // I_max(f, φ)
+  double index_max = 0.0;              // I_max(f, φ): perfect LSL
+  double index_min = 0.0;              // −I_max(f, 1 − φ): perfect SLS
   double t_half = 0.0;
   DiffusionForm form = DiffusionForm::common;
   TransientResult transient;
