@@ -23,7 +23,7 @@ add_library(dem
   src/plots.cpp
 )
 target_include_directories(dem PUBLIC include)
-target_link_libraries(dem PRIVATE tumbler_warnings tomlplusplus::tomlplusplus PNG::PNG)
+target_link_libraries(dem PUBLIC OpenMP::OpenMP_CXX PRIVATE tumbler_warnings tomlplusplus::tomlplusplus PNG::PNG)
 if(TARGET HDF5::HDF5)
   target_link_libraries(dem PRIVATE HDF5::HDF5)
 else()

@@ -5,4 +5,5 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release
 cmake --build --preset release
-./build/release/app/tumbler verify contact
+mkdir -p out
+./build/release/app/tumbler run cases/quick-smooth.toml --out out/quick-smooth.h5 --force

@@ -22,6 +22,7 @@ SimulationSettings settings_of(const Case& c) {
   s.gravity = {0.0, 0.0, -9.81};
   s.friction = c.mu;
   s.friction_fixed = c.mu_wall;  // particles against rough-wall particles
+  s.threads = c.threads;
   s.skin = c.skin > 0.0 ? c.skin : 0.1 * c.small.diameter;
   return s;
 }

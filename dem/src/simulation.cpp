@@ -132,37 +132,35 @@ void Simulation::rebuild() {
   z0_ = p_.z;
 }
 
-void Simulation::account(double m_eff, const Vec3& n, const Vec3& vel, const Vec3& old_history,
-                         const ContactLaw::Output& out) {
+void Simulation::account(EnergyLedger& ledger, double m_eff, const Vec3& n, const Vec3& vel,
+                         const Vec3& old_history, const ContactLaw::Output& out) const {
   const double vn = dot(vel, n);
-  ledger_.dashpot += 2.0 * law_.gamma() * m_eff * vn * vn * s_.dt;
+  ledger.dashpot += 2.0 * law_.gamma() * m_eff * vn * vn * s_.dt;
   // Tangential: what the force takes from the bodies minus what the spring stores; positive
   // when it slides (Coulomb slip), O(Δt²) while it sticks.
   const double ks = law_.tangential_stiffness(m_eff);
-  ledger_.friction += -dot(out.tangential_force, vel - vn * n) * s_.dt -
-                      0.5 * ks * (norm2(out.history) - norm2(old_history));
+  ledger.friction += -dot(out.tangential_force, vel - vn * n) * s_.dt -
+                     0.5 * ks * (norm2(out.history) - norm2(old_history));
 }
 
-void Simulation::compute_forces() {
-  const std::size_t n = p_.size();
-  std::fill(p_.fx.begin(), p_.fx.end(), 0.0);
-  std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
-  std::fill(p_.fz.begin(), p_.fz.end(), 0.0);
-  std::fill(p_.tx.begin(), p_.tx.end(), 0.0);
-  std::fill(p_.ty.begin(), p_.ty.end(), 0.0);
-  std::fill(p_.tz.begin(), p_.tz.end(), 0.0);
-  (void)n;
+void Simulation::force_lane(int lane, Lane& out) {
+  // Lane 0 accumulates straight into the particle arrays, the others into their own buffers;
+  // the lanes' shares of pairs and wall contacts are fixed, so the sums do not depend on how
+  // many threads run them.
+  double* F[6] = {p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
+  if (lane > 0)
+    for (int c = 0; c < 6; ++c) F[c] = out.force.data() + static_cast<std::size_t>(c) * p_.size();
+  auto add_force = [&](std::uint32_t i, const Vec3& f, const Vec3& t) {
+    F[0][i] += f.x; F[1][i] += f.y; F[2][i] += f.z;
+    F[3][i] += t.x; F[4][i] += t.y; F[5][i] += t.z;
+  };
   const bool mass_fault = law_.parameters().faults.mass_not_reduced;
   const double ks_ratio = law_.parameters().stiffness_ratio;
-  double elastic = 0.0, max_ratio = 0.0;
-  std::size_t contacts = 0;
+  const std::size_t np = pairs_.size(), nw = wall_candidates_.size();
+  const std::size_t p0 = np * lane / kLanes, p1 = np * (lane + 1) / kLanes;
+  const std::size_t w0 = nw * lane / kLanes, w1 = nw * (lane + 1) / kLanes;
 
-  auto add_force = [&](std::uint32_t i, const Vec3& f, const Vec3& t) {
-    p_.fx[i] += f.x; p_.fy[i] += f.y; p_.fz[i] += f.z;
-    p_.tx[i] += t.x; p_.ty[i] += t.y; p_.tz[i] += t.z;
-  };
-
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+  for (std::size_t k = p0; k < p1; ++k) {
     const auto [i, j] = pairs_[k];
     const Vec3 d = p_.position(i) - p_.position(j);
     const double reach = p_.radius[i] + p_.radius[j];
@@ -171,7 +169,7 @@ void Simulation::compute_forces() {
       // The contact opened (or never formed): forget its history, and its spring energy.
       if (track_energy_ && norm2(pair_history_[k]) > 0.0) {
         const double m = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
-        ledger_.spring_lost += 0.5 * law_.tangential_stiffness(m) * norm2(pair_history_[k]);
+        out.ledger.spring_lost += 0.5 * law_.tangential_stiffness(m) * norm2(pair_history_[k]);
       }
       pair_history_[k] = {};
       continue;
@@ -185,38 +183,39 @@ void Simulation::compute_forces() {
     double m_eff = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
     if (mass_fault) m_eff = p_.fixed(i) ? p_.mass[j] : p_.mass[i];
     const double mu = (p_.fixed(i) || p_.fixed(j)) ? s_.friction_fixed : s_.friction;
-    const auto out = law_.evaluate({nrm, overlap, vel, m_eff, mu}, pair_history_[k], s_.dt);
+    const auto res = law_.evaluate({nrm, overlap, vel, m_eff, mu}, pair_history_[k], s_.dt);
     if (track_energy_) {
-      account(m_eff, nrm, vel, pair_history_[k], out);
+      account(out.ledger, m_eff, nrm, vel, pair_history_[k], res);
       if (p_.fixed(i) || p_.fixed(j)) {
         // The wall particle's contact point moves with the rigid wall: ω × r_c.
         const bool i_fixed = p_.fixed(i);
         const double a = i_fixed ? ai : aj;
         const std::uint32_t f = i_fixed ? i : j;
         const Vec3 vwall = p_.velocity(f) + cross(p_.spin(f), (i_fixed ? -a : a) * nrm);
-        const Vec3 force_on_free = i_fixed ? -out.force : out.force;
-        ledger_.wall_work += dot(force_on_free, vwall) * s_.dt;
+        const Vec3 force_on_free = i_fixed ? -res.force : res.force;
+        out.ledger.wall_work += dot(force_on_free, vwall) * s_.dt;
       }
     }
-    pair_history_[k] = out.history;
-    const Vec3 arm_t = cross(nrm, out.tangential_force);
-    add_force(i, out.force, -ai * arm_t);
-    add_force(j, -out.force, -aj * arm_t);
+    pair_history_[k] = res.history;
+    const Vec3 arm_t = cross(nrm, res.tangential_force);
+    add_force(i, res.force, -ai * arm_t);
+    add_force(j, -res.force, -aj * arm_t);
     const double kn = law_.normal_stiffness(m_eff);
-    elastic += 0.5 * kn * overlap * overlap + 0.5 * ks_ratio * kn * norm2(out.history);
-    max_ratio = std::max(max_ratio, overlap / reach);
-    ++contacts;
+    out.elastic += 0.5 * kn * overlap * overlap + 0.5 * ks_ratio * kn * norm2(res.history);
+    out.max_overlap = std::max(out.max_overlap, overlap / reach);
+    ++out.contacts;
     if (observer_)
-      observer_->on_contact({false, i, j, nrm, overlap, vel, m_eff, out.normal_force, out.force,
-                             out.tangential_force});
+      observer_->on_contact({false, i, j, nrm, overlap, vel, m_eff, res.normal_force, res.force,
+                             res.tangential_force});
   }
 
   const bool wall_fault = law_.parameters().faults.wall_velocity_ignored;
-  for (auto& c : wall_candidates_) {
+  for (std::size_t k = w0; k < w1; ++k) {
+    auto& c = wall_candidates_[k];
     const auto t = touch(walls_[c.wall], p_.position(c.i), p_.radius[c.i]);
     if (!t) {
       if (track_energy_ && norm2(c.history) > 0.0)
-        ledger_.spring_lost += 0.5 * law_.tangential_stiffness(p_.mass[c.i]) * norm2(c.history);
+        out.ledger.spring_lost += 0.5 * law_.tangential_stiffness(p_.mass[c.i]) * norm2(c.history);
       c.history = {};
       continue;
     }
@@ -225,29 +224,62 @@ void Simulation::compute_forces() {
     const Vec3 wall_v = wall_fault ? Vec3{} : t->wall_velocity;
     const Vec3 vel = p_.velocity(i) + cross(p_.spin(i), -ai * t->normal) - wall_v;
     const double m_eff = p_.mass[i];
-    const auto out = law_.evaluate({t->normal, t->overlap, vel, m_eff, t->friction}, c.history, s_.dt);
+    const auto res = law_.evaluate({t->normal, t->overlap, vel, m_eff, t->friction}, c.history, s_.dt);
     if (track_energy_) {
-      account(m_eff, t->normal, vel, c.history, out);
-      ledger_.wall_work += dot(out.force, t->wall_velocity) * s_.dt;
+      account(out.ledger, m_eff, t->normal, vel, c.history, res);
+      out.ledger.wall_work += dot(res.force, t->wall_velocity) * s_.dt;
     }
-    c.history = out.history;
-    add_force(i, out.force, -ai * cross(t->normal, out.tangential_force));
+    c.history = res.history;
+    add_force(i, res.force, -ai * cross(t->normal, res.tangential_force));
     const double kn = law_.normal_stiffness(m_eff);
-    elastic += 0.5 * kn * t->overlap * t->overlap + 0.5 * ks_ratio * kn * norm2(out.history);
-    max_ratio = std::max(max_ratio, t->overlap / (2.0 * p_.radius[i]));
-    ++contacts;
+    out.elastic += 0.5 * kn * t->overlap * t->overlap + 0.5 * ks_ratio * kn * norm2(res.history);
+    out.max_overlap = std::max(out.max_overlap, t->overlap / (2.0 * p_.radius[i]));
+    ++out.contacts;
     if (observer_)
-      observer_->on_contact({true, i, c.wall, t->normal, t->overlap, vel, m_eff, out.normal_force,
-                             out.force, out.tangential_force});
+      observer_->on_contact({true, i, c.wall, t->normal, t->overlap, vel, m_eff, res.normal_force,
+                             res.force, res.tangential_force});
   }
-  elastic_ = elastic;
-  max_overlap_ = max_ratio;
-  contacts_ = contacts;
+}
+
+void Simulation::compute_forces() {
+  const std::size_t n = p_.size();
+  for (auto* a : {&p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz}) std::fill(a->begin(), a->end(), 0.0);
+  lanes_.resize(kLanes);
+  for (int l = 1; l < kLanes; ++l) lanes_[l].force.assign(6 * n, 0.0);
+  for (auto& l : lanes_) {
+    l.ledger = {};
+    l.elastic = l.max_overlap = 0.0;
+    l.contacts = 0;
+  }
+  // An observer is not thread-safe: run the lanes one after the other (same sums).
+  const int threads = observer_ ? 1 : std::max(1, s_.threads);
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int l = 0; l < kLanes; ++l) force_lane(l, lanes_[static_cast<std::size_t>(l)]);
+  double* F[6] = {p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
+  for (int l = 1; l < kLanes; ++l) {
+    const double* B = lanes_[static_cast<std::size_t>(l)].force.data();
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 6; ++c) F[c][i] += B[static_cast<std::size_t>(c) * n + i];
+  }
+  elastic_ = max_overlap_ = 0.0;
+  contacts_ = 0;
+  for (const auto& l : lanes_) {
+    elastic_ += l.elastic;
+    max_overlap_ = std::max(max_overlap_, l.max_overlap);
+    contacts_ += l.contacts;
+    ledger_.wall_work += l.ledger.wall_work;
+    ledger_.dashpot += l.ledger.dashpot;
+    ledger_.friction += l.ledger.friction;
+    ledger_.spring_lost += l.ledger.spring_lost;
+  }
 }
 
 void Simulation::kick(double h) {
   const Vec3 g = s_.gravity;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  const std::size_t n = p_.size();
+#pragma omp parallel for num_threads(std::max(1, s_.threads)) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
     const double im = p_.inv_mass[i];
     if (im == 0.0) continue;  // fixed particles keep their prescribed velocity
     p_.vx[i] += h * (p_.fx[i] * im + g.x);
@@ -297,7 +329,9 @@ void Simulation::set_contact(const ContactParameters& contact, double dt) {
 void Simulation::step() {
   const double dt = s_.dt;
   kick(0.5 * dt);
-  for (std::size_t i = 0; i < p_.size(); ++i) {
+  const std::size_t n = p_.size();
+#pragma omp parallel for num_threads(std::max(1, s_.threads)) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
     if (fixed_omega_ != 0.0 && p_.fixed(i)) continue;
     p_.x[i] += dt * p_.vx[i];
     p_.y[i] += dt * p_.vy[i];

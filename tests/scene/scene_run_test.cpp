@@ -109,3 +109,22 @@ TEST(TumblerScene, ShortRunFlowsContinuouslyAndSegregatesRadially) {
   // Radial segregation: large particles over-represented at the surface over the last second.
   EXPECT_GT(radial / n_late, dem::kRadialThreshold);
 }
+
+TEST(TumblerScene, TrajectoryIsBitIdenticalOnOneAndTwoThreads) {
+  // The force sums run in fixed lanes (dem/simulation.hpp), so the thread count cannot change
+  // the order of any floating-point sum.
+  auto c = ci_case(dem::WallKind::rough);
+  std::vector<dem::Particles> ends;
+  for (int threads : {1, 2}) {
+    c.threads = threads;
+    auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
+    sim.run(3000);  // the loose bed falls and packs: many contacts open and close
+    ends.push_back(sim.particles());
+  }
+  ASSERT_EQ(ends[0].size(), ends[1].size());
+  for (std::size_t i = 0; i < ends[0].size(); ++i) {
+    ASSERT_EQ(ends[0].x[i], ends[1].x[i]) << i;
+    ASSERT_EQ(ends[0].z[i], ends[1].z[i]) << i;
+    ASSERT_EQ(ends[0].wy[i], ends[1].wy[i]) << i;
+  }
+}

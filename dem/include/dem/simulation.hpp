@@ -51,6 +51,7 @@ struct SimulationSettings {
   double friction = 0.7;            // μ between free particles (analytic walls carry their own)
   double friction_fixed = 0.7;      // μ against fixed particles (the rough wall)
   double skin = 2e-4;               // neighbour-list skin [m]
+  int threads = 1;                  // OpenMP threads; results do not depend on it
 };
 
 class Simulation {
@@ -110,8 +111,20 @@ class Simulation {
   bool needs_rebuild() const;
   void kick(double half_dt);
   void mark_active_fixed();
-  void account(double m_eff, const Vec3& n, const Vec3& vel, const Vec3& old_history,
-               const ContactLaw::Output& out);
+  // The force loop runs in a fixed number of lanes, each over a fixed share of the pairs and
+  // wall contacts with its own accumulators, summed in lane order: bit-identical results on any
+  // number of threads.
+  static constexpr int kLanes = 2;
+  struct Lane {
+    std::vector<double> force;  // 6 N: fx, fy, fz, tx, ty, tz (unused by lane 0)
+    EnergyLedger ledger;
+    double elastic = 0.0, max_overlap = 0.0;
+    std::size_t contacts = 0;
+  };
+  std::vector<Lane> lanes_;
+  void force_lane(int lane, Lane& out);
+  void account(EnergyLedger& ledger, double m_eff, const Vec3& n, const Vec3& vel,
+               const Vec3& old_history, const ContactLaw::Output& out) const;
 
   Particles p_;
   ContactLaw law_;
