@@ -39,3 +39,14 @@ if(TARGET tumbler)
   reduced_refuses(reduced_verify_unknown_fault "inject-fault = 'no-such-fault' is unknown"
     verify reduced --inject-fault no-such-fault)
 endif()
+
+if(TARGET hdf5::hdf5)
+  set(REDUCED_TEST_HDF5 hdf5::hdf5)
+else()
+  set(REDUCED_TEST_HDF5 ${HDF5_C_LIBRARIES})
+endif()
+tumbler_gtest(reduced_output_test SOURCES output_test.cpp LIBS reduced ${REDUCED_TEST_HDF5}
+  LABEL fast TIMEOUT 120)
+if(NOT TARGET hdf5::hdf5)
+  target_include_directories(reduced_output_test SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+endif()
