@@ -127,8 +127,14 @@ void plot_phase_diagram(const std::string& path, const std::vector<PhasePoint>& 
       d << q.x << ' ' << q.y << ' ' << q.index << "\n";
       last_y = q.y;
     }
-    std::ofstream l(dir.file("labels.dat"));
-    for (const auto& q : points) l << q.x << ' ' << q.y << " \"" << q.pattern << "\"\n";
+    // Patterns the colour cannot show: "none" and "multi-band" get their own markers.
+    std::ofstream none(dir.file("none.dat")), multi(dir.file("multi.dat"));
+    none << "nan nan 0\n";
+    multi << "nan nan 0\n";
+    for (const auto& q : points) {
+      if (q.pattern == "none") none << q.x << ' ' << q.y << " 0\n";
+      if (q.pattern == "multi-band") multi << q.x << ' ' << q.y << " 0\n";
+    }
   }
   run_gnuplot(dir,
               "set title '" + title + "' noenhanced\nset xlabel '" + x_label + "'\nset ylabel '" + y_label +
@@ -138,7 +144,9 @@ void plot_phase_diagram(const std::string& path, const std::vector<PhasePoint>& 
                   "set contour base\nset cntrparam levels discrete 0\nunset clabel\n"
                   "splot '" + dir.file("phase.dat") + "' using 1:2:3 with pm3d notitle, '" +
                   dir.file("phase.dat") + "' using 1:2:3 with lines nosurface lc 'black' lw 2 "
-                  "title 'I = 0'\n",
+                  "title 'I = 0', '" + dir.file("none.dat") + "' using 1:2:3 with points pt 2 "
+                  "lc 'black' nocontour title 'none (|I| < 0.05)', '" + dir.file("multi.dat") +
+                  "' using 1:2:3 with points pt 8 lc 'dark-green' nocontour title 'multi-band'\n",
               path);
 }
 

@@ -50,3 +50,11 @@ tumbler_gtest(reduced_output_test SOURCES output_test.cpp LIBS reduced ${REDUCED
 if(NOT TARGET hdf5::hdf5)
   target_include_directories(reduced_output_test SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
 endif()
+
+if(TARGET tumbler)
+  # The HDF5 form of the same table (group /drift) must give the same prediction as the CSV one.
+  add_test(NAME reduced_predict_hdf5 COMMAND tumbler predict
+    --drift ${PROJECT_SOURCE_DIR}/cases/reduced/closure_f30.h5 --fill 0.3 --json)
+  set_tests_properties(reduced_predict_hdf5 PROPERTIES LABELS fast TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "\"pattern\": \"SLS\"")
+endif()
