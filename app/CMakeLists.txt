@@ -3,6 +3,7 @@ add_executable(tumbler
   cmd_collide.cpp
   cmd_geometry.cpp
   cmd_run.cpp
+  cmd_combine.cpp
   cmd_verify.cpp
   cmd_predict.cpp
 )

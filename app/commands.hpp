@@ -10,6 +10,7 @@ int& exit_code();
 void add_collide_command(CLI::App& root);
 void add_geometry_command(CLI::App& root);  // perfect-segregation reference (app/cmd_geometry.cpp)
 void add_run_command(CLI::App& root);
+void add_combine_command(CLI::App& root);
 void add_verify_command(CLI::App& root);
 void add_predict_command(CLI::App& root);   // reduced model (app/cmd_predict.cpp)
 void add_phase_command(CLI::App& root);     // reduced model phase diagram (app/cmd_predict.cpp)

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   CLI::App root{"tumbler: size segregation in a rotating spherical tumbler (DEM + reduced model)"};
   root.require_subcommand(1);
   app::add_run_command(root);
+  app::add_combine_command(root);
   app::add_collide_command(root);
   app::add_geometry_command(root);
   app::add_verify_command(root);

@@ -10,6 +10,7 @@ add_library(dem
   src/scene.cpp
   src/analysis.cpp
   src/run.cpp
+  src/combine.cpp
   # I/O: case files, provenance, run file, pictures
   src/case_reader.cpp
   src/case_file.cpp

@@ -189,7 +189,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
                      {"stable_dt", sim->law().stable_time_step()}, {"radius", c.radius},
                      {"scene", describe_scene(c, *sim)}};
     file.emplace(RunFile::create(o.output, o.force, attrs));
-    log << describe_scene(c, *sim) << std::flush;
+    log << "resolved case:\n" << to_toml(c) << describe_scene(c, *sim) << std::flush;
     if (o.bed_in.empty()) {
       log << "settling " << c.settle_time << " s ...\n" << std::flush;
       const auto t0 = Clock::now();

@@ -5,3 +5,4 @@ add_test(NAME scene_resume_after_kill
           ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume.toml)
 set_tests_properties(scene_resume_after_kill PROPERTIES LABELS verify TIMEOUT 600)
 tumbler_gtest(scene_run_test SOURCES scene_run_test.cpp LIBS dem LABEL verify TIMEOUT 900)
+tumbler_gtest(scene_combine_test SOURCES combine_test.cpp LIBS dem LABEL fast TIMEOUT 60)
