@@ -1,5 +1,6 @@
 // The tumbler scene in motion, at the CI tier (R = 2.5 cm, Δt_c = 5·10⁻⁴ s, Δt = Δt_c/20, a
-// softer contact than the paper's; the long tier runs the paper's settings): filling reaches the
+// softer contact than the paper's; the long tier, scene_run_paper_test, runs the paper's
+// Δt_c = 10⁻⁴ s and Δt = Δt_c/50): filling reaches the
 // requested fill, the energy budget closes at the order the integrator allows, and a short run of
 // about 1600 particles flows continuously and segregates radially.
 #include <gtest/gtest.h>
@@ -13,14 +14,21 @@
 
 namespace {
 
-dem::Case ci_case(dem::WallKind wall, double dt_ratio = 20.0) {
+// The long tier (TUMBLER_PAPER_TIER) runs the same tests with the paper's contact.
+#ifdef TUMBLER_PAPER_TIER
+constexpr double kCollisionTime = 1e-4, kRatio = 50.0;
+#else
+constexpr double kCollisionTime = 5e-4, kRatio = 20.0;
+#endif
+
+dem::Case ci_case(dem::WallKind wall, double dt_ratio = kRatio) {
   dem::Case c;
   c.name = "ci";
   c.radius = 0.025;
   c.fill = 0.30;
   c.wall = wall;
   c.wall_particle_diameter = 2e-3;
-  c.contact.collision_time = 5e-4;
+  c.contact.collision_time = kCollisionTime;
   c.dt_ratio = dt_ratio;
   c.settle_time = 0.5;
   return c;
@@ -72,10 +80,10 @@ TEST(TumblerScene, EnergyBudgetClosesAtFirstOrderInTheTimeStep) {
   // Work and dissipation are summed with the half-step velocities the forces see, which lag the
   // impulse they weigh by Δt/2: the budget closes to O(Δt/Δt_c) (measured 3–4 h); stated
   // tolerance 5h, and halving Δt must halve the residual.
-  const auto coarse = ci_case(dem::WallKind::smooth, 20.0), fine = ci_case(dem::WallKind::smooth, 40.0);
+  const auto coarse = ci_case(dem::WallKind::smooth, kRatio), fine = ci_case(dem::WallKind::smooth, 2 * kRatio);
   const double r20 = budget_residual(coarse, 0.8), r40 = budget_residual(fine, 0.8);
-  EXPECT_LT(r20, 5.0 / 20.0);
-  EXPECT_LT(r40, 5.0 / 40.0);
+  EXPECT_LT(r20, 5.0 / kRatio);
+  EXPECT_LT(r40, 5.0 / (2 * kRatio));
   EXPECT_GT(r40 / r20, 0.3) << r20 << " " << r40;
   EXPECT_LT(r40 / r20, 0.7) << r20 << " " << r40;
 }
