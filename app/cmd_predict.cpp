@@ -110,10 +110,14 @@ void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelO
                 m.radius, m.fill, m.large_fraction, m.drift.empty() ? "closure" : m.drift.c_str(),
                 reduced::to_string(p.pattern).c_str(), p.bands, reduced::kNoPatternIndex,
                 p.index_final, p.transient.t_end, p.transient.steady ? "yes" : "NO",
-                p.index_steady_analytic, reduced::to_string(p.form).c_str(), p.index_max, p.t_half,
+                p.index_steady_analytic,
+                p.steady_analytic_failure.empty() ? reduced::to_string(p.form).c_str() : "unavailable", p.index_max, p.t_half,
                 p.transient.max_volume_error, m.solver.cells, m.solver.rel_tol, m.solver.abs_tol,
                 p.wall_seconds);
-  out << b << "  solver statistics    " << reduced::to_string(p.transient.stats) << "\n"
+  out << b;
+  if (!p.steady_analytic_failure.empty())
+    out << "  analytic steady state unavailable: " << p.steady_analytic_failure << "\n";
+  out << "  solver statistics    " << reduced::to_string(p.transient.stats) << "\n"
       << "  half-time pass       " << reduced::to_string(p.transient.half_time_stats) << "\n";
 }
 

@@ -85,15 +85,18 @@ void plot_prediction(const std::string& prefix, const Prediction& p, const std::
     std::ifstream times(dir.file("times.txt"));
     double t;
     int b = 0;
-    labels << "plot ";
+    std::string sep = "plot ";
     while (times >> t) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "'%s' index %d with lines lw 2 title 't = %.3g s', ",
+      std::snprintf(buf, sizeof buf, "'%s' index %d with lines lw 2 title 't = %.3g s'",
                     dir.file("profiles.dat").c_str(), b++, t);
-      labels << buf;
+      labels << sep << buf;
+      sep = ", ";
     }
-    labels << "'" << dir.file("steady.dat") << "' with lines dt 2 lw 2 lc 'black' "
-           << "title 'analytic steady state'\n";
+    if (std::isfinite(p.index_steady_analytic))
+      labels << sep << "'" << dir.file("steady.dat") << "' with lines dt 2 lw 2 lc 'black' "
+             << "title 'analytic steady state'";
+    labels << "\n";
   }
   run_gnuplot(dir,
               "set title '" + title + "' noenhanced\nset xlabel 'x [m] (0 = equator)'\n"
@@ -107,8 +110,12 @@ void plot_prediction(const std::string& prefix, const Prediction& p, const std::
               "set title \"" + title + "\\n" + summary +
                   "\" noenhanced\nset logscale x\nset xlabel 't [s]'\nset ylabel 'I (paper eq. 1)'\n"
                   "set key center left\nset grid\nplot '" + dir.file("index.dat") +
-                  "' with lines lw 2 title 'I(t)', " + std::to_string(p.index_steady_analytic) +
-                  " dt 2 lc 'black' title 'analytic steady I', " + std::to_string(p.index_max) +
+                  "' with lines lw 2 title 'I(t)', " +
+                  (std::isfinite(p.index_steady_analytic)
+                       ? std::to_string(p.index_steady_analytic) +
+                             " dt 2 lc 'black' title 'analytic steady I', "
+                       : std::string()) +
+                  std::to_string(p.index_max) +
                   " dt 3 lc 'red' title 'I_max(f,φ)' noenhanced, " + std::to_string(p.index_min) +
                   " dt 3 lc 'blue' title '−I_max(f,1−φ)' noenhanced\n",
               prefix + "_index.png");

@@ -61,3 +61,21 @@ TEST(Pattern, CountsBandsAndClassifies) {
   EXPECT_EQ(count_bands({0.1, 0.9, 0.1, 0.9, 0.1}, 0.5), 5);
   EXPECT_EQ(count_bands({0.5, 0.55, 0.45}, 0.5), 0);
 }
+
+// Unequal per-pass spreads switch on the Kramers–Moyal drift, singular like 1/A at the chord ends:
+// the analytic steady state is then refused, visibly, while the transient still conserves volume.
+TEST(Closure, UnequalSpreadsKeepTheTransientAndReportTheMissingSteadyState) {
+  const Bed bed = make_bed(0.07, 0.3);
+  ClosureParameters p;
+  p.sigma_large = 4e-3;
+  const Transport t = closure_transport(bed, p);
+  EXPECT_TRUE(t.kramers_moyal);
+  PredictionSettings fast;
+  fast.cells = 80;
+  fast.keep_profiles = false;
+  const Prediction r = predict(bed, t, 0.5, fast);
+  EXPECT_TRUE(std::isfinite(r.index_final));
+  EXPECT_LT(r.transient.max_volume_error, 1e-10);
+  EXPECT_TRUE(std::isnan(r.index_steady_analytic));
+  EXPECT_FALSE(r.steady_analytic_failure.empty());
+}

@@ -2,6 +2,8 @@
 // I_inf, t_half and the pattern (docs/reduced-model.md §8).
 #pragma once
 
+#include <string>
+
 #include "reduced/discretisation.hpp"
 #include "reduced/pattern.hpp"
 #include "reduced/steady_state.hpp"
@@ -32,6 +34,7 @@ struct Prediction {
   std::vector<double> x_centres;
   std::vector<double> steady_analytic_on_cells;
   double wall_seconds = 0.0;
+  std::string steady_analytic_failure;  // why the analytic steady state is unavailable (else empty)
 };
 
 Prediction predict(const Bed& bed, const Transport& transport, double large_fraction,
