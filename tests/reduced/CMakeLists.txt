@@ -20,9 +20,11 @@ if(TARGET tumbler)
 
   # The front end: closure and drift-table predictions, and bad input that must be refused.
   tumbler_cli_test(reduced_predict_closure_json ARGS predict --fill 0.3 --json LABEL fast TIMEOUT 60)
-  tumbler_cli_test(reduced_predict_csv
-    ARGS predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/closure_f30.csv --radius 0.07 --fill 0.3
-    LABEL fast TIMEOUT 60)
+  # The closure sampled into a CSV table must give the closure's own pattern and index.
+  add_test(NAME reduced_predict_csv COMMAND tumbler predict
+    --drift ${PROJECT_SOURCE_DIR}/cases/reduced/closure_f30.csv --radius 0.07 --fill 0.3 --json)
+  set_tests_properties(reduced_predict_csv PROPERTIES LABELS fast TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "\"pattern\": \"SLS\",[^}]*\"I_inf\": -0\\.3581")
   # Bad input must be refused with a message naming the key, the value and the range.
   function(reduced_refuses name regex)
     add_test(NAME ${name} COMMAND tumbler ${ARGN})
