@@ -6,6 +6,7 @@ add_executable(tumbler
   cmd_combine.cpp
   cmd_verify.cpp
   cmd_predict.cpp
+  cmd_bench.cpp
 )
 target_link_libraries(tumbler PRIVATE dem reduced verify CLI11::CLI11 tumbler_warnings)
 target_compile_definitions(tumbler PRIVATE

@@ -14,4 +14,5 @@ void add_combine_command(CLI::App& root);
 void add_verify_command(CLI::App& root);
 void add_predict_command(CLI::App& root);   // reduced model (app/cmd_predict.cpp)
 void add_phase_command(CLI::App& root);     // reduced model phase diagram (app/cmd_predict.cpp)
+void add_bench_command(CLI::App& root);     // DEM throughput (app/cmd_bench.cpp)
 }  // namespace app

@@ -1,6 +1,7 @@
 #include "dem/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -12,6 +13,10 @@
 namespace dem {
 
 namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -159,6 +164,7 @@ void Simulation::force_lane(int lane, Lane& out) {
   const std::size_t np = pairs_.size(), nw = wall_candidates_.size();
   const std::size_t p0 = np * lane / kLanes, p1 = np * (lane + 1) / kLanes;
   const std::size_t w0 = nw * lane / kLanes, w1 = nw * (lane + 1) / kLanes;
+  const auto t_pairs = timing_ ? Clock::now() : Clock::time_point{};
 
   for (std::size_t k = p0; k < p1; ++k) {
     const auto [i, j] = pairs_[k];
@@ -209,6 +215,8 @@ void Simulation::force_lane(int lane, Lane& out) {
                              res.tangential_force});
   }
 
+  const auto t_walls = timing_ ? Clock::now() : Clock::time_point{};
+  if (timing_) out.pair_seconds = std::chrono::duration<double>(t_walls - t_pairs).count();
   const bool wall_fault = law_.parameters().faults.wall_velocity_ignored;
   for (std::size_t k = w0; k < w1; ++k) {
     auto& c = wall_candidates_[k];
@@ -239,9 +247,11 @@ void Simulation::force_lane(int lane, Lane& out) {
       observer_->on_contact({true, i, c.wall, t->normal, t->overlap, vel, m_eff, res.normal_force,
                              res.force, res.tangential_force});
   }
+  if (timing_) out.wall_seconds = seconds_since(t_walls);
 }
 
 void Simulation::compute_forces() {
+  const auto t_forces = timing_ ? Clock::now() : Clock::time_point{};
   const std::size_t n = p_.size();
   for (auto* a : {&p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz}) std::fill(a->begin(), a->end(), 0.0);
   lanes_.resize(kLanes);
@@ -272,6 +282,18 @@ void Simulation::compute_forces() {
     ledger_.dashpot += l.ledger.dashpot;
     ledger_.friction += l.ledger.friction;
     ledger_.spring_lost += l.ledger.spring_lost;
+  }
+  if (timing_) {
+    // The loop's wall time, shared between pairs and walls by the lanes' own measures.
+    const double total = seconds_since(t_forces);
+    double ps = 0.0, ws = 0.0;
+    for (const auto& l : lanes_) {
+      ps += l.pair_seconds;
+      ws += l.wall_seconds;
+    }
+    const double wall_share = ps + ws > 0.0 ? ws / (ps + ws) : 0.0;
+    timers_.walls += total * wall_share;
+    timers_.forces += total * (1.0 - wall_share);
   }
 }
 
@@ -327,6 +349,7 @@ void Simulation::set_contact(const ContactParameters& contact, double dt) {
 }
 
 void Simulation::step() {
+  auto t0 = timing_ ? Clock::now() : Clock::time_point{};
   const double dt = s_.dt;
   kick(0.5 * dt);
   const std::size_t n = p_.size();
@@ -341,9 +364,16 @@ void Simulation::step() {
     fixed_angle_ += fixed_omega_ * dt;
     place_fixed();
   }
+  if (timing_) {
+    timers_.integrate += seconds_since(t0);
+    t0 = Clock::now();
+  }
   if (needs_rebuild()) rebuild();
+  if (timing_) timers_.rebuild += seconds_since(t0);
   compute_forces();
+  if (timing_) t0 = Clock::now();
   kick(0.5 * dt);
+  if (timing_) timers_.integrate += seconds_since(t0);
   time_ += dt;
   ++steps_;
 }

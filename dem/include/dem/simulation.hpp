@@ -45,6 +45,15 @@ struct EnergyLedger {
   double dissipation() const { return dashpot + friction + spring_lost; }
 };
 
+// Wall-clock seconds spent in the parts of step(), accumulated only while timing is on (off by
+// default; timing reads a clock and changes no arithmetic). forces: the pair part of the force
+// loop and the lane reduction; walls: the wall-contact part of the force loop (the two share
+// the loop's wall time by the lanes' own measures); rebuild: the displacement check and the
+// neighbour-list rebuilds; integrate: kicks, drift and placing the fixed particles.
+struct StepTimers {
+  double forces = 0.0, walls = 0.0, rebuild = 0.0, integrate = 0.0;
+};
+
 struct SimulationSettings {
   double dt = 2e-6;                 // time step [s]
   Vec3 gravity{0.0, 0.0, -9.81};    // [m/s²]
@@ -73,6 +82,9 @@ class Simulation {
   void set_contact(const ContactParameters& contact, double dt);
   void set_energy_tracking(bool on) { track_energy_ = on; }
   const EnergyLedger& energy_ledger() const { return ledger_; }
+  void set_timing(bool on) { timing_ = on; }
+  const StepTimers& timers() const { return timers_; }
+  void reset_timers() { timers_ = {}; }
 
   // Bit-exact state for checkpoints: particles, walls, neighbour list, contact histories,
   // clocks. load() restores it without rebuilding anything, so a resumed run continues exactly.
@@ -120,6 +132,7 @@ class Simulation {
     EnergyLedger ledger;
     double elastic = 0.0, max_overlap = 0.0;
     std::size_t contacts = 0;
+    double pair_seconds = 0.0, wall_seconds = 0.0;  // this call's, when timing is on
   };
   std::vector<Lane> lanes_;
   void force_lane(int lane, Lane& out);
@@ -149,6 +162,8 @@ class Simulation {
 
   bool track_energy_ = false;
   EnergyLedger ledger_;
+  bool timing_ = false;
+  StepTimers timers_;
 
   double time_ = 0.0;
   std::uint64_t steps_ = 0, rebuilds_ = 0;

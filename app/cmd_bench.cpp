@@ -1,0 +1,42 @@
+// `tumbler bench --scene NAME`: DEM throughput on a named benchmark scene (docs/performance.md).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "dem/bench.hpp"
+
+namespace app {
+
+void add_bench_command(CLI::App& root) {
+  auto o = std::make_shared<dem::BenchOptions>();
+  auto json = std::make_shared<bool>(false);
+  auto* cmd = root.add_subcommand("bench", "DEM throughput on a benchmark scene (particle-steps per second)");
+  cmd->add_option("--scene", o->scene, "scaled-smooth | scaled-rough | paper-smooth | loose")
+      ->check(CLI::IsMember({"scaled-smooth", "scaled-rough", "paper-smooth", "loose"}))
+      ->capture_default_str();
+  cmd->add_option("--steps", o->steps, "measured steps per repeat")->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "steps after the start of rotation before measuring")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
+  cmd->add_option("--repeat", o->repeat, "measured repeats; the median is reported")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--bed-data", o->bed_data,
+                  "LAMMPS data file of the settled bed (default: ../shared/peers/lammps/tumbler/"
+                  "settled_R0.035.data from --repo)");
+  cmd->add_option("--repo", o->repo_root, "repository root the default --bed-data is found from")->capture_default_str();
+  cmd->add_flag("--settle-soft", o->settle_soft, "paper-smooth: settle 0.05 s instead of 0.5 s (not a settled bed)");
+  cmd->add_flag("!--no-energy", o->energy, "switch off energy tracking (on in `tumbler run`)");
+  cmd->add_option("--analysis-every", o->analysis_every, "steps between on-line analysis samples (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--radius", o->radius, "loose scene: tumbler radius [m]")->capture_default_str();
+  cmd->add_flag("--json", *json, "print the result as JSON on stdout");
+  cmd->callback([o, json] {
+    const auto r = dem::run_bench(*o, std::cerr);
+    if (*json) dem::print_bench_json(std::cout, r);
+    else dem::print_bench(std::cout, r);
+  });
+}
+
+}  // namespace app

@@ -1,0 +1,77 @@
+// Throughput benchmarks of the DEM on named scenes (`tumbler bench`, docs/performance.md).
+//
+// Scenes:
+//   scaled-smooth  the shared scaled tumbler of ../shared/peers (R = 3.5 cm, 2 + 4 mm ±5 %, 30 %
+//                  fill, 15 rpm, Δt_c = 1e-4 s, e = 0.87, μ = 0.7, Δt = 2 µs, smooth wall) from
+//                  the settled LAMMPS bed settled_R0.035.data: the same start as the LAMMPS decks.
+//   scaled-rough   the same bed inside a rough wall of fixed 2 mm particles (inner envelope R).
+//   paper-smooth   R = 7 cm (~35,000 particles), filled loose and settled by dem::settle.
+//   loose          a loose bed of radius --radius, not settled: cost against N.
+// Every scene starts rotating, runs a warm-up, then `steps` steps `repeat` times; the median of
+// the repeats is the result. Speed is measured here, never asserted in a test.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "dem/particles.hpp"
+
+namespace dem {
+
+// A LAMMPS data file of atom_style sphere (as written by write_data): the header's "N atoms",
+// the "Atoms # sphere" section (id type diameter density x y z [ix iy iz]) and, if present,
+// "Velocities" (id vx vy vz wx wy wz). Type 1 is the small species, 2 the large; particles are
+// stored in id order. Throws std::runtime_error naming the file and line on anything else.
+struct LammpsBed {
+  Particles particles;
+  std::size_t small = 0, large = 0;
+  bool velocities = false;  // the file had a Velocities section (otherwise at rest)
+};
+LammpsBed read_lammps_data(std::istream& in, const std::string& source);
+LammpsBed read_lammps_data_file(const std::string& path);
+
+struct BenchOptions {
+  std::string scene = "scaled-smooth";
+  std::uint64_t steps = 10000;
+  std::uint64_t warmup = 2000;
+  int threads = 1;
+  int repeat = 3;
+  std::string bed_data;          // LAMMPS data file; empty: look for ../shared/peers/... 
+  std::string repo_root = ".";   // where the default bed_data is looked up from
+  bool settle_soft = false;      // paper-smooth: 0.05 s of settling instead of the case's 0.5 s
+  bool energy = true;            // energy tracking, as `tumbler run` does
+  std::uint64_t analysis_every = 5000;  // steps between on-line analysis samples (0: none)
+  double radius = 0.035;         // loose scene only
+};
+
+struct BenchRepeat {
+  double seconds = 0, particle_steps_per_second = 0;
+  double forces = 0, walls = 0, rebuild = 0, integrate = 0, analysis = 0;  // seconds
+  std::uint64_t rebuilds = 0;
+};
+
+struct BenchResult {
+  BenchOptions options;
+  std::string description;               // what the scene was set up from, and how
+  std::size_t particles = 0;             // free particles (what particle-steps count)
+  std::size_t fixed = 0, active_fixed = 0;
+  std::size_t contacts = 0, neighbour_pairs = 0;
+  double max_overlap = 0;
+  std::vector<BenchRepeat> repeats;
+  BenchRepeat median;                    // median throughput; the split of that repeat
+  double ns_per_particle_step_per_thread = 0;
+  double rss_bytes_per_particle = 0;     // resident-set growth from before the scene to after warm-up
+  double array_bytes_per_particle = 0;   // particle arrays + neighbour list + histories (counted)
+  double setup_seconds = 0;
+};
+
+// Default location of the shared settled bed, relative to the repository root.
+std::string default_bed_data(const std::string& repo_root);
+
+BenchResult run_bench(const BenchOptions& o, std::ostream& log);
+void print_bench(std::ostream& out, const BenchResult& r);
+void print_bench_json(std::ostream& out, const BenchResult& r);
+
+}  // namespace dem

@@ -1,0 +1,397 @@
+#include "dem/bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <istream>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <unistd.h>
+
+#include "dem/analysis.hpp"
+#include "dem/case.hpp"
+#include "dem/cell_list.hpp"
+#include "dem/filling.hpp"
+#include "dem/provenance.hpp"
+#include "dem/rough_wall.hpp"
+#include "dem/scene.hpp"
+#include "dem/simulation.hpp"
+
+namespace dem {
+
+// ---- LAMMPS data files -------------------------------------------------------------------
+
+LammpsBed read_lammps_data(std::istream& in, const std::string& source) {
+  struct Atom {
+    int type = 0;
+    double d = 0, rho = 0, x = 0, y = 0, z = 0;
+    double v[6] = {0, 0, 0, 0, 0, 0};
+    bool has_v = false;
+  };
+  std::map<long, Atom> atoms;
+  long n_atoms = -1, lineno = 0;
+  std::string line;
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(source + ":" + std::to_string(lineno) + ": " + what);
+  };
+  auto strip = [](std::string s) {
+    if (const auto h = s.find('#'); h != std::string::npos) s.erase(h);
+    const auto a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
+    return a == std::string::npos ? std::string{} : s.substr(a, b - a + 1);
+  };
+  // Reads n non-blank lines of a section body.
+  auto section = [&](long n, auto&& per_line) {
+    long got = 0;
+    while (got < n && std::getline(in, line)) {
+      ++lineno;
+      const std::string s = strip(line);
+      if (s.empty()) continue;
+      per_line(s);
+      ++got;
+    }
+    if (got < n) fail("the section ends after " + std::to_string(got) + " of " + std::to_string(n) + " lines");
+  };
+  std::getline(in, line);  // the first line is a title
+  ++lineno;
+  bool seen_atoms = false, seen_velocities = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string raw = line;
+    const std::string s = strip(line);
+    if (s.empty()) continue;
+    if (s.rfind("Atoms", 0) == 0) {
+      const auto h = raw.find('#');
+      const std::string style = h == std::string::npos ? "" : strip(raw.substr(h + 1));
+      if (!style.empty() && style != "sphere")
+        fail("atom style '" + style + "': only 'Atoms # sphere' (id type diameter density x y z) is read");
+      if (n_atoms < 0) fail("'Atoms' before the header's 'N atoms'");
+      section(n_atoms, [&](const std::string& b) {
+        std::istringstream ls(b);
+        long id;
+        Atom a;
+        ls >> id >> a.type >> a.d >> a.rho >> a.x >> a.y >> a.z;
+        if (!ls) fail("expected 'id type diameter density x y z'");
+        if (a.type != 1 && a.type != 2) fail("atom type " + std::to_string(a.type) + ": expected 1 (small) or 2 (large)");
+        if (!(a.d > 0) || !(a.rho > 0)) fail("diameter and density must be > 0");
+        if (!atoms.emplace(id, a).second) fail("atom id " + std::to_string(id) + " appears twice");
+      });
+      seen_atoms = true;
+    } else if (s.rfind("Velocities", 0) == 0) {
+      if (!seen_atoms) fail("'Velocities' before 'Atoms'");
+      section(n_atoms, [&](const std::string& b) {
+        std::istringstream ls(b);
+        long id;
+        double v[6];
+        ls >> id;
+        for (double& x : v) ls >> x;
+        if (!ls) fail("expected 'id vx vy vz wx wy wz'");
+        const auto it = atoms.find(id);
+        if (it == atoms.end()) fail("velocity for unknown atom id " + std::to_string(id));
+        std::copy(v, v + 6, it->second.v);
+        it->second.has_v = true;
+      });
+      seen_velocities = true;
+    } else if (!seen_atoms) {
+      std::istringstream ls(s);
+      long n;
+      std::string word;
+      if (ls >> n >> word && word == "atoms") n_atoms = n;
+      // other header lines (atom types, box bounds) are not needed
+    } else {
+      // Another section (Bonds, ...): not part of a granular bed.
+      const std::string word = s.substr(0, s.find_first_of(" \t"));
+      fail("section '" + word + "' is not read (only Atoms # sphere and Velocities)");
+    }
+  }
+  if (!seen_atoms) throw std::runtime_error(source + ": no 'Atoms # sphere' section");
+  LammpsBed bed;
+  bed.velocities = seen_velocities;
+  for (const auto& [id, a] : atoms) {
+    const int species = a.type == 1 ? kSmall : kLarge;
+    const auto i = bed.particles.add({a.x, a.y, a.z}, 0.5 * a.d, a.rho, species);
+    bed.particles.set_velocity(i, {a.v[0], a.v[1], a.v[2]});
+    bed.particles.set_spin(i, {a.v[3], a.v[4], a.v[5]});
+    (species == kSmall ? bed.small : bed.large) += 1;
+  }
+  return bed;
+}
+
+LammpsBed read_lammps_data_file(const std::string& path) {
+  std::ifstream f(path);
+  if (!f)
+    throw std::runtime_error("cannot open the LAMMPS data file '" + path +
+                             "' (the shared settled bed: ../shared/peers/lammps/tumbler/"
+                             "settled_R0.035.data from the repository root; or give --bed-data PATH)");
+  return read_lammps_data(f, path);
+}
+
+std::string default_bed_data(const std::string& repo_root) {
+  return repo_root + "/../shared/peers/lammps/tumbler/settled_R0.035.data";
+}
+
+// ---- the benchmark -----------------------------------------------------------------------
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double rss_bytes() {
+  std::ifstream f("/proc/self/statm");
+  long size = 0, resident = 0;
+  f >> size >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+Case scaled_case(int threads) {
+  Case c;  // the defaults are the shared scaled scene; spelled out here for the reader
+  c.name = "bench";
+  c.radius = 0.035;
+  c.fill = 0.30;
+  c.rpm = 15.0;
+  c.wall = WallKind::smooth;
+  c.mu_wall = 0.7;
+  c.density = 1308.0;
+  c.mu = 0.7;
+  c.small = {"small", 2e-3, 0.05, 0.5};
+  c.large = {"large", 4e-3, 0.05, 0.5};
+  c.contact.collision_time = 1e-4;
+  c.contact.restitution = 0.87;
+  c.contact.stiffness_ratio = 2.0 / 7.0;
+  c.dt_ratio = 50.0;
+  c.skin = 0.0;  // automatic: 0.1 d_small = 0.2 mm
+  c.threads = threads;
+  return c;
+}
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+}  // namespace
+
+BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
+  if (o.steps == 0) throw std::invalid_argument("--steps must be > 0");
+  if (o.repeat < 1) throw std::invalid_argument("--repeat must be >= 1");
+  if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
+  BenchResult r;
+  r.options = o;
+  const auto t_setup = Clock::now();
+  Case c = scaled_case(o.threads);
+  Particles bed;
+  double rss0 = 0;
+  std::string desc;
+  if (o.scene == "scaled-smooth" || o.scene == "scaled-rough") {
+    const std::string path = o.bed_data.empty() ? default_bed_data(o.repo_root) : o.bed_data;
+    LammpsBed lb = read_lammps_data_file(path);
+    desc = "LAMMPS settled bed " + path + ": " + std::to_string(lb.small) + " small + " +
+           std::to_string(lb.large) + " large" +
+           (lb.velocities ? ", with its velocities and spins" : ", at rest (no Velocities section)");
+    bed = std::move(lb.particles);
+    if (o.scene == "scaled-rough") {
+      c.wall = WallKind::rough;
+      c.wall_particle_diameter = 2e-3;
+      // The LAMMPS bed lies inside the smooth sphere R; the rough wall's particles lie outside
+      // it (inner envelope R), so a bed particle overlaps one only as much as it overlapped
+      // LAMMPS's wall. Measured, and any particle overlapping by more than 1 % of its diameter
+      // would be dropped.
+      const RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter);
+      Particles kept;
+      double worst = 0;
+      std::size_t dropped = 0;
+      for (std::size_t i = 0; i < bed.size(); ++i) {
+        double ov = 0;
+        const Vec3 q = bed.position(i);
+        if (norm(q) + bed.radius[i] > c.radius - 1e-3)
+          for (const Vec3& cw : w.centres) ov = std::max(ov, bed.radius[i] + w.particle_radius - norm(q - cw));
+        worst = std::max(worst, ov / (2 * bed.radius[i]));
+        if (ov > 0.01 * 2 * bed.radius[i]) {
+          ++dropped;
+          continue;
+        }
+        const double density = bed.mass[i] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(bed.radius[i], 3));
+        const auto k = kept.add(q, bed.radius[i], density, bed.species[i]);
+        kept.set_velocity(k, bed.velocity(i));
+        kept.set_spin(k, bed.spin(i));
+      }
+      bed = std::move(kept);
+      desc += fmt("; rough wall d_w = 2 mm: largest overlap of the bed with a wall particle %.3g d, ", worst) +
+              std::to_string(dropped) + " particle(s) overlapping by more than 0.01 d dropped";
+    }
+  } else if (o.scene == "paper-smooth") {
+    c.radius = 0.07;
+    c.settle_time = o.settle_soft ? 0.05 : 0.5;
+    bed = fill_loose_bed(c, 1);
+    desc = "R = 7 cm loose bed (fill_loose_bed, seed 1), settled by dem::settle for " +
+           fmt("%.3g s", c.settle_time) + (o.settle_soft ? " (--settle-soft: short, not a settled bed)" : "");
+  } else if (o.scene == "loose") {
+    c.radius = o.radius;
+    bed = fill_loose_bed(c, 1);
+    desc = fmt("loose bed of R = %.4g m (fill_loose_bed, seed 1), not settled: cost against N", o.radius);
+  } else {
+    throw std::invalid_argument("unknown scene '" + o.scene +
+                                "' (scaled-smooth, scaled-rough, paper-smooth, loose)");
+  }
+  rss0 = rss_bytes();
+  Simulation sim = build_scene(c, std::move(bed));
+  if (o.scene == "paper-smooth") {
+    log << "bench: settling " << sim.particles().size() << " particles for " << c.settle_time << " s ...\n";
+    settle(sim, c);
+  }
+  start_rotation(sim, c);
+  sim.set_energy_tracking(o.energy);
+  const Particles& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) (p.fixed(i) ? r.fixed : r.particles) += 1;
+
+  const double dl = c.large.diameter;
+  auto analyse = [&] {
+    const FreeSurface fs = fit_free_surface(p, c.radius);
+    volatile double sink = segregation_index(p, c.radius) + flowing_layer_thickness(p, fs, 0.5 * dl) +
+                           surface_velocity(p, fs, dl) + radial_segregation(p, fs, 0.5 * c.small.diameter) +
+                           wall_corotation(p, fs, c.radius, dl, c.omega()) + sim.mechanical_energy();
+    (void)sink;
+  };
+
+  sim.run(o.warmup);
+  const double rss1 = rss_bytes();
+  r.setup_seconds = since(t_setup);
+  r.description = desc + "; " + std::to_string(o.warmup) + " warm-up steps after the start of rotation";
+
+  // Counted bytes: particle arrays (19 doubles + species), the simulation's per-particle arrays
+  // (positions at the last rebuild, include flags, lane-1 force buffer, rough-wall reference
+  // positions), the cell list's per-particle arrays, and per neighbour pair the pair, its
+  // history and the rebuild's scratch copy; per wall candidate its record.
+  std::vector<Pair> pairs;
+  CellList cl;
+  cl.find_pairs(p, sim.settings().skin, pairs);
+  std::size_t wall_cand = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed(i) && c.wall == WallKind::smooth && norm(p.position(i)) + p.radius[i] + sim.settings().skin > c.radius)
+      ++wall_cand;
+  r.neighbour_pairs = pairs.size();
+  const double per_particle = 19 * 8 + 4 + 3 * 8 + 1 + 6 * 8 + (r.fixed ? 3 * 8 : 0) + 2 * 4;
+  const double bytes = per_particle * static_cast<double>(p.size()) +
+                       static_cast<double>(pairs.size()) * (8 + 24 + 8) + static_cast<double>(wall_cand) * 32;
+  r.array_bytes_per_particle = bytes / static_cast<double>(r.particles);
+  r.rss_bytes_per_particle = (rss1 - rss0) / static_cast<double>(r.particles);
+
+  for (int k = 0; k < o.repeat; ++k) {
+    BenchRepeat rep;
+    sim.reset_timers();
+    sim.set_timing(true);
+    const std::uint64_t rebuilds0 = sim.rebuilds();
+    const auto t0 = Clock::now();
+    for (std::uint64_t s = 1; s <= o.steps; ++s) {
+      sim.step();
+      if (o.analysis_every > 0 && s % o.analysis_every == 0) {
+        const auto ta = Clock::now();
+        analyse();
+        rep.analysis += since(ta);
+      }
+    }
+    rep.seconds = since(t0);
+    sim.set_timing(false);
+    const StepTimers& t = sim.timers();
+    rep.forces = t.forces;
+    rep.walls = t.walls;
+    rep.rebuild = t.rebuild;
+    rep.integrate = t.integrate;
+    rep.rebuilds = sim.rebuilds() - rebuilds0;
+    rep.particle_steps_per_second = static_cast<double>(r.particles) * static_cast<double>(o.steps) / rep.seconds;
+    r.repeats.push_back(rep);
+    log << fmt("bench: repeat %.0f: %.4g particle-steps/s", k + 1, rep.particle_steps_per_second) << "\n";
+  }
+  std::vector<BenchRepeat> sorted = r.repeats;
+  std::sort(sorted.begin(), sorted.end(), [](const BenchRepeat& a, const BenchRepeat& b) {
+    return a.particle_steps_per_second < b.particle_steps_per_second;
+  });
+  r.median = sorted[(sorted.size() - 1) / 2];
+  if (sorted.size() % 2 == 0)  // the mean of the two middle ones; the split of the lower
+    r.median.particle_steps_per_second =
+        0.5 * (sorted[sorted.size() / 2 - 1].particle_steps_per_second + sorted[sorted.size() / 2].particle_steps_per_second);
+  r.ns_per_particle_step_per_thread = 1e9 * o.threads / r.median.particle_steps_per_second;
+  r.contacts = sim.contact_count();
+  r.max_overlap = sim.max_overlap();
+  r.active_fixed = sim.active_fixed();
+  return r;
+}
+
+void print_bench(std::ostream& out, const BenchResult& r) {
+  const auto& b = build_info();
+  const auto& m = r.median;
+  const double other = std::max(0.0, m.seconds - m.forces - m.walls - m.rebuild - m.integrate - m.analysis);
+  auto pct = [&](double s) { return 100.0 * s / m.seconds; };
+  char line[512];
+  out << "scene " << r.options.scene << ": " << r.description << "\n";
+  std::snprintf(line, sizeof line,
+                "  %zu free particles, %zu fixed (%zu active), %zu contacts, %zu neighbour pairs, largest overlap %.3g\n",
+                r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs, r.max_overlap);
+  out << line;
+  std::snprintf(line, sizeof line, "  %llu steps x %d repeats on %d thread(s), energy tracking %s, analysis every %llu steps\n",
+                static_cast<unsigned long long>(r.options.steps), r.options.repeat, r.options.threads,
+                r.options.energy ? "on" : "off", static_cast<unsigned long long>(r.options.analysis_every));
+  out << line;
+  out << "  build: " << b.git_revision << ", " << b.build_type << ", " << b.compiler << ", " << b.compiler_flags << "\n";
+  out << "  repeats (particle-steps/s):";
+  for (const auto& rep : r.repeats) {
+    std::snprintf(line, sizeof line, " %.4g", rep.particle_steps_per_second);
+    out << line;
+  }
+  out << "\n";
+  std::snprintf(line, sizeof line, "particle-steps/s (median)   %.4g\n", m.particle_steps_per_second);
+  out << line;
+  std::snprintf(line, sizeof line, "ns per particle-step/thread %.4g\n", r.ns_per_particle_step_per_thread);
+  out << line;
+  std::snprintf(line, sizeof line, "memory per particle         %.0f B counted (arrays + pairs + histories), %.0f B RSS growth\n",
+                r.array_bytes_per_particle, r.rss_bytes_per_particle);
+  out << line;
+  std::snprintf(line, sizeof line,
+                "time split                  contacts %.1f %%, neighbour search %.1f %% (%llu rebuilds), walls %.1f %%, "
+                "integration %.1f %%, analysis %.2f %%, other %.1f %%\n",
+                pct(m.forces), pct(m.rebuild), static_cast<unsigned long long>(m.rebuilds), pct(m.walls),
+                pct(m.integrate), pct(m.analysis), pct(other));
+  out << line;
+}
+
+void print_bench_json(std::ostream& out, const BenchResult& r) {
+  const auto& m = r.median;
+  auto esc = [](const std::string& s) {
+    std::string e;
+    for (char ch : s) {
+      if (ch == '"' || ch == '\\') e += '\\';
+      e += ch;
+    }
+    return e;
+  };
+  char line[1024];
+  const auto& b = build_info();
+  out << "{\n  \"scene\": \"" << esc(r.options.scene) << "\",\n  \"description\": \"" << esc(r.description)
+      << "\",\n  \"build\": {\"revision\": \"" << esc(b.git_revision) << "\", \"type\": \"" << esc(b.build_type)
+      << "\", \"compiler\": \"" << esc(b.compiler) << "\", \"flags\": \"" << esc(b.compiler_flags) << "\"},\n";
+  std::snprintf(line, sizeof line,
+                "  \"particles\": %zu, \"fixed\": %zu, \"active_fixed\": %zu, \"contacts\": %zu, \"neighbour_pairs\": %zu,\n"
+                "  \"steps\": %llu, \"repeat\": %d, \"threads\": %d, \"energy_tracking\": %s, \"analysis_every\": %llu,\n"
+                "  \"particle_steps_per_second\": %.6g, \"ns_per_particle_step_per_thread\": %.6g,\n"
+                "  \"memory_bytes_per_particle\": {\"counted\": %.1f, \"rss_growth\": %.1f},\n"
+                "  \"split_seconds\": {\"total\": %.6g, \"contacts\": %.6g, \"neighbour_search\": %.6g, \"walls\": %.6g, "
+                "\"integration\": %.6g, \"analysis\": %.6g},\n  \"rebuilds\": %llu,\n  \"repeats\": [",
+                r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs,
+                static_cast<unsigned long long>(r.options.steps), r.options.repeat, r.options.threads,
+                r.options.energy ? "true" : "false", static_cast<unsigned long long>(r.options.analysis_every),
+                m.particle_steps_per_second, r.ns_per_particle_step_per_thread, r.array_bytes_per_particle,
+                r.rss_bytes_per_particle, m.seconds, m.forces, m.rebuild, m.walls, m.integrate, m.analysis,
+                static_cast<unsigned long long>(m.rebuilds));
+  out << line;
+  for (std::size_t k = 0; k < r.repeats.size(); ++k) {
+    std::snprintf(line, sizeof line, "%s%.6g", k ? ", " : "", r.repeats[k].particle_steps_per_second);
+    out << line;
+  }
+  out << "]\n}\n";
+}
+
+}  // namespace dem

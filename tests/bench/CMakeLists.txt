@@ -1,0 +1,2 @@
+tumbler_gtest(bench_lammps_data_test SOURCES lammps_data_test.cpp LIBS dem LABEL fast TIMEOUT 60)
+target_compile_definitions(bench_lammps_data_test PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
