@@ -32,28 +32,28 @@ struct ModelOptions {
 };
 
 void add_model_options(CLI::App* cmd, ModelOptions& m) {
-  cmd->add_option("--drift", m.drift,
-                  "drift table (CSV, or HDF5 with group /drift); without it the analytic closure "
-                  "is used")
-      ->check(CLI::ExistingFile);
+  auto* drift = cmd->add_option("--drift", m.drift,
+                                "drift table (CSV, or HDF5 with group /drift); without it the "
+                                "analytic closure is used")
+                    ->check(CLI::ExistingFile);
   cmd->add_option("--radius", m.radius, "tumbler radius R [m]")->capture_default_str();
   cmd->add_option("--fill", m.fill, "fill fraction f, in (0, 1)")->capture_default_str();
   cmd->add_option("--large-fraction", m.large_fraction, "large-particle share φ, in (0, 1)")
       ->capture_default_str();
   auto& c = m.closure;
-  cmd->add_option("--omega", c.omega, "closure: rotation rate [rad/s]")->capture_default_str();
+  cmd->add_option("--omega", c.omega, "closure: rotation rate [rad/s]")->capture_default_str()->excludes(drift);
   cmd->add_option("--curvature", c.curvature, "closure: curvature amplitude a [-]")
-      ->capture_default_str();
+      ->capture_default_str()->excludes(drift);
   cmd->add_option("--surface-drift", c.surface_drift, "closure: surface drift amplitude d_L [-]")
-      ->capture_default_str();
+      ->capture_default_str()->excludes(drift);
   cmd->add_option("--deep-drift", c.deep_drift, "closure: deep drift amplitude d_S [-]")
-      ->capture_default_str();
+      ->capture_default_str()->excludes(drift);
   cmd->add_option("--small-exit", c.small_exit, "closure: exit position p_S of small particles")
-      ->capture_default_str();
+      ->capture_default_str()->excludes(drift);
   cmd->add_option("--sigma-small", c.sigma_small, "closure: per-pass rms displacement, small [m]")
-      ->capture_default_str();
+      ->capture_default_str()->excludes(drift);
   cmd->add_option("--sigma-large", c.sigma_large, "closure: per-pass rms displacement, large [m]")
-      ->capture_default_str();
+      ->capture_default_str()->excludes(drift);
   cmd->add_option("--cells", m.solver.cells, "finite-volume cells")->capture_default_str();
   cmd->add_option("--rtol", m.solver.rel_tol, "CVODE relative tolerance")->capture_default_str();
   cmd->add_option("--atol", m.solver.abs_tol, "CVODE absolute tolerance")->capture_default_str();

@@ -3,11 +3,16 @@
 #include <chrono>
 #include <limits>
 
+#include "validation.hpp"
+
 namespace reduced {
 
 Prediction predict(const Bed& bed, const Transport& transport, double large_fraction,
                    const PredictionSettings& s) {
   const auto start = std::chrono::steady_clock::now();
+  require_positive("rtol", s.rel_tol, "");
+  require_positive("atol", s.abs_tol, "");
+  require_positive("steady-intervals", s.steady_intervals, "");
   const FiniteVolumeModel model(bed, transport, s.cells, large_fraction, s.fault);
   TransientOptions opt;
   opt.rel_tol = s.rel_tol;

@@ -15,15 +15,17 @@ inline std::string format_value(double v) {
   return s.str();
 }
 
+inline std::string with_unit(const std::string& unit) { return unit.empty() ? "" : " " + unit; }
+
 inline void require_positive(const std::string& key, double value, const std::string& unit) {
   if (!(value > 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(key + " = " + format_value(value) + " " + unit +
+    throw std::invalid_argument(key + " = " + format_value(value) + with_unit(unit) +
                                 " is out of range: must be finite and > 0");
 }
 
 inline void require_non_negative(const std::string& key, double value, const std::string& unit) {
   if (!(value >= 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(key + " = " + format_value(value) + " " + unit +
+    throw std::invalid_argument(key + " = " + format_value(value) + with_unit(unit) +
                                 " is out of range: must be finite and >= 0");
 }
 
