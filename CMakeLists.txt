@@ -35,13 +35,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-# Build provenance recorded in every output (git revision, flags).
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TUMBLER_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TUMBLER_GIT_REVISION)
-  set(TUMBLER_GIT_REVISION "unknown")
-endif()
+# Build provenance (git revision, flags) is regenerated on every build: dem/cmake/provenance.cmake.
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(TumblerTesting)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "dem/provenance.hpp"
 #include "reduced/closure.hpp"
 #include "reduced/drift_table.hpp"
 #include "reduced/output.hpp"
@@ -148,7 +149,7 @@ void add_predict_command(CLI::App& root) {
       reduced::Attributes extra = {{"source", m.drift.empty() ? "closure" : m.drift},
                                    {"cells", std::to_string(m.solver.cells)},
                                    {"rel_tol", json_number(m.solver.rel_tol)},
-                                   {"git_revision", TUMBLER_GIT_REVISION}};
+                                   {"git_revision", dem::build_info().git_revision}};
       reduced::write_prediction_hdf5(o->output, p, bed, m.large_fraction, extra);
     }
     if (!o->plots.empty()) {
