@@ -18,7 +18,8 @@ void add_bench_command(CLI::App& root) {
       ->check(CLI::IsMember({"scaled-smooth", "scaled-rough", "paper-smooth", "loose"}))
       ->capture_default_str();
   cmd->add_option("--steps", o->steps, "measured steps per repeat")->capture_default_str();
-  cmd->add_option("--warmup", o->warmup, "steps after the start of rotation before measuring")->capture_default_str();
+  cmd->add_option("--warmup", o->warmup,
+                  "steps after the start of rotation before measuring (default: 2000; scaled-rough 25000; loose 5000)");
   cmd->add_option("--threads", o->threads, "OpenMP threads")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_option("--repeat", o->repeat, "measured repeats; the median is reported")
       ->check(CLI::Range(1, 1000))->capture_default_str();

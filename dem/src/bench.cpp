@@ -221,7 +221,8 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
       }
       bed = std::move(kept);
       desc += fmt("; rough wall d_w = 2 mm: largest overlap of the bed with a wall particle %.3g d, ", worst) +
-              std::to_string(dropped) + " particle(s) overlapping by more than 0.01 d dropped";
+              std::to_string(dropped) + " particle(s) overlapping by more than 0.01 d dropped (the bed, "
+              "released from LAMMPS's smooth wall, settles into the wall's hollows during the warm-up)";
     }
   } else if (o.scene == "paper-smooth") {
     c.radius = 0.07;
@@ -257,10 +258,12 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
     (void)sink;
   };
 
-  sim.run(o.warmup);
+  const std::uint64_t warmup = o.warmup >= 0 ? static_cast<std::uint64_t>(o.warmup)
+                               : o.scene == "scaled-rough" ? 25000 : o.scene == "loose" ? 5000 : 2000;
+  sim.run(warmup);
   const double rss1 = rss_bytes();
   r.setup_seconds = since(t_setup);
-  r.description = desc + "; " + std::to_string(o.warmup) + " warm-up steps after the start of rotation";
+  r.description = desc + "; " + std::to_string(warmup) + " warm-up steps after the start of rotation";
 
   // Counted bytes: particle arrays (19 doubles + species), the simulation's per-particle arrays
   // (positions at the last rebuild, include flags, lane-1 force buffer, rough-wall reference

@@ -35,7 +35,9 @@ LammpsBed read_lammps_data_file(const std::string& path);
 struct BenchOptions {
   std::string scene = "scaled-smooth";
   std::uint64_t steps = 10000;
-  std::uint64_t warmup = 2000;
+  // Steps after the start of rotation before measuring; < 0: the scene's default (2000; the
+  // rough wall 25000 = 0.05 s, for the bed to settle into the wall's hollows; loose 5000).
+  long long warmup = -1;
   int threads = 1;
   int repeat = 3;
   std::string bed_data;          // LAMMPS data file; empty: look for ../shared/peers/... 
