@@ -21,9 +21,9 @@ void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
   std::printf("achieved fill        %.3f (from the settled free surface)\n", s.achieved_fill);
   std::printf("angle of repose      %.1f deg    flowing layer %.2f mm    surface speed %.3f m/s\n",
               s.angle_of_repose, s.flowing_layer * 1e3, s.surface_speed);
-  std::printf("flow regime          %s%s (wall co-rotation %.2f)\n",
-              s.slipping ? "SLIPS against the wall; " : "",
-              s.slumping ? "slumps (intermittent)" : "continuous flow", s.corotation);
+  std::printf("flow regime          %s%s (co-rotation with the wall: bed %.2f, outer layer %.2f)\n",
+              s.slipping ? "the bed SLIPS against the wall; " : "",
+              s.slumping ? "slumps (intermittent)" : "continuous flow", s.bed_corotation, s.corotation);
   if (s.slipping || s.slumping)
     std::printf("                     the paper excludes slipping or slumping beds from its results\n");
   std::printf("radial segregation   %s\n", s.radially_segregated ? "yes (large particles at the surface)" : "not yet");

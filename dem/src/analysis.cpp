@@ -180,19 +180,30 @@ double radial_segregation(const Particles& p, const FreeSurface& s, double layer
   return (top_l / top) / (all_l / all);
 }
 
-double wall_corotation(const Particles& p, const FreeSurface& s, double R, double layer, double omega) {
+namespace {
+double corotation(const Particles& p, const FreeSurface& s, double R, double layer, double omega,
+                  bool near_wall_only) {
   if (!s.valid) return NAN;
   double sum = 0;
   int n = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!flowing(p, i)) continue;
     const double rr = std::hypot(p.y[i], p.z[i]);
-    if (norm(p.position(i)) < R - layer || rr < 0.3 * R || s.depth(p.position(i)) < 2 * layer) continue;
+    if (rr < 0.3 * R || s.depth(p.position(i)) < 2 * layer) continue;
+    if (near_wall_only && norm(p.position(i)) < R - layer) continue;
     // Angular velocity about +x: (r × v)_x / r_perp².
     sum += (p.y[i] * p.vz[i] - p.z[i] * p.vy[i]) / (rr * rr);
     ++n;
   }
   return n ? sum / n / omega : NAN;
+}
+}  // namespace
+
+double wall_corotation(const Particles& p, const FreeSurface& s, double R, double layer, double omega) {
+  return corotation(p, s, R, layer, omega, true);
+}
+double bed_corotation(const Particles& p, const FreeSurface& s, double R, double layer, double omega) {
+  return corotation(p, s, R, layer, omega, false);
 }
 
 }  // namespace dem

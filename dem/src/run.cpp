@@ -246,6 +246,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     s["surface_speed_m_s"].push_back(surface_velocity(p, fs_, dl));
     s["radial_segregation"].push_back(radial_segregation(p, fs_, 0.5 * c.small.diameter));
     s["wall_corotation"].push_back(wall_corotation(p, fs_, c.radius, dl, c.omega()));
+    s["bed_corotation"].push_back(bed_corotation(p, fs_, c.radius, dl, c.omega()));
     s["max_overlap"].push_back(S.max_overlap());
     s["outside"].push_back(static_cast<double>(outside));
     s["wall_work_J"].push_back(W);
@@ -325,9 +326,10 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   sum.flowing_layer = mean_after("flowing_layer_m");
   sum.surface_speed = mean_after("surface_speed_m_s");
   sum.corotation = mean_after("wall_corotation");
-  // Slip: the bed near the wall turns markedly slower than the wall. Slumping: the surface
+  sum.bed_corotation = mean_after("bed_corotation");
+  // Slip: the bed below the flowing layer turns markedly slower than the wall. Slumping: the surface
   // speed drops below a fifth of its mean in more than a tenth of the samples.
-  sum.slipping = sum.corotation < 0.8;
+  sum.slipping = sum.bed_corotation < 0.8;
   int low = 0, n_flow = 0;
   for (std::size_t k = 0; k < t.size(); ++k)
     if (t[k] >= t_flow) {
@@ -355,7 +357,8 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
                           {"I_fluctuation", sum.settled.fluctuation}, {"settled", std::int64_t(sum.settled.settled)},
                           {"pattern", sum.pattern}, {"angle_of_repose_deg", sum.angle_of_repose},
                           {"flowing_layer_m", sum.flowing_layer}, {"surface_speed_m_s", sum.surface_speed},
-                          {"wall_corotation", sum.corotation}, {"slipping", std::int64_t(sum.slipping)},
+                          {"wall_corotation", sum.corotation}, {"bed_corotation", sum.bed_corotation},
+                          {"slipping", std::int64_t(sum.slipping)},
                           {"slumping", std::int64_t(sum.slumping)},
                           {"energy_residual_max", sum.energy_residual_max}};
   for (const auto& [k, v] : result) file->set_attribute(k, v);

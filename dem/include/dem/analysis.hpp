@@ -52,5 +52,9 @@ double radial_segregation(const Particles& p, const FreeSurface& s, double layer
 // than 2·layer below the free surface (the bed in solid-body rotation), over ω: 1 for no slip,
 // well below 1 when the bed slips against the wall.
 double wall_corotation(const Particles& p, const FreeSurface& s, double R, double layer, double omega);
+// The same over the whole bed below the flowing layer (more than 2·layer below the surface,
+// farther than 0.3 R from the axis): about 1 when the bed turns with the tumbler, and well below
+// when the bed as a whole slips (the paper's excluded cases).
+double bed_corotation(const Particles& p, const FreeSurface& s, double R, double layer, double omega);
 
 }  // namespace dem

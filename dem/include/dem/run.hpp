@@ -49,7 +49,7 @@ struct RunSummary {
   std::size_t small = 0, large = 0, wall = 0;
   double simulated = 0, particle_steps_per_second = 0;
   double achieved_fill = 0, angle_of_repose = 0, flowing_layer = 0, surface_speed = 0;
-  double corotation = 0, energy_residual_max = 0, energy_tolerance = 0;
+  double corotation = 0, bed_corotation = 0, energy_residual_max = 0, energy_tolerance = 0;
   bool slipping = false, slumping = false, radially_segregated = false, completed = false;
   SettledTest settled;
   std::string pattern;  // "SLS", "LSL", "none", or "transient" when not settled
