@@ -9,5 +9,3 @@ add_executable(tumbler
   cmd_bench.cpp
 )
 target_link_libraries(tumbler PRIVATE dem reduced verify CLI11::CLI11 tumbler_warnings)
-target_compile_definitions(tumbler PRIVATE
-  TUMBLER_GIT_REVISION="${TUMBLER_GIT_REVISION}")
