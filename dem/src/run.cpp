@@ -64,7 +64,6 @@ struct RunState {
   double energy0 = 0;                // E_mech at rotation start
   EnergyLedger ledger0;
   double achieved_fill = 0;
-  std::uint64_t profiles_written = 0, snapshots_written = 0;
 };
 
 void save_state(std::ostream& o, const RunState& s) {
@@ -81,8 +80,6 @@ void save_state(std::ostream& o, const RunState& s) {
   put(s.energy0);
   put(s.ledger0);
   put(s.achieved_fill);
-  put(s.profiles_written);
-  put(s.snapshots_written);
 }
 
 RunState load_state(std::istream& in) {
@@ -110,8 +107,6 @@ RunState load_state(std::istream& in) {
   get(s.energy0);
   get(s.ledger0);
   get(s.achieved_fill);
-  get(s.profiles_written);
-  get(s.snapshots_written);
   return s;
 }
 

@@ -14,8 +14,6 @@
 
 namespace dem {
 
-ContactParameters contact_of(const Case& c) { return c.contact; }
-
 SimulationSettings settings_of(const Case& c) {
   SimulationSettings s;
   s.dt = c.dt();
@@ -32,11 +30,10 @@ Simulation build_scene(const Case& c, Particles bed) {
     const RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter);
     for (const Vec3& q : w.centres) bed.add_fixed(q, w.particle_radius, {}, kWall);
   }
-  Simulation sim(std::move(bed), contact_of(c), settings_of(c));
+  Simulation sim(std::move(bed), c.contact, settings_of(c));
   if (c.wall == WallKind::smooth) sim.add_wall(SphereWall{{0, 0, 0}, c.radius, 0.0, c.mu_wall});
   return sim;
 }
-
 
 void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress) {
   const double total = c.settle_time;

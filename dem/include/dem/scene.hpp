@@ -13,8 +13,8 @@
 
 namespace dem {
 
-// The law of the case, with the case's particle–particle friction in the settings.
-ContactParameters contact_of(const Case& c);
+// The integrator settings of the case: Δt, gravity −z, friction (particles, wall particles),
+// skin (0.1 d_small when automatic), threads.
 SimulationSettings settings_of(const Case& c);
 
 // A simulation of the case around the given free particles; the wall is added (smooth: one
