@@ -1,0 +1,110 @@
+#include "dem/drift.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "dem/filling.hpp"
+
+namespace dem {
+
+bool departs_from_rotation(const Vec3& r, const Vec3& v, double omega, double speed) {
+  const Vec3 solid{0.0, -omega * r.z, omega * r.y};  // ω x̂ × r
+  return norm2(v - solid) > speed * speed;
+}
+
+PassTracker::PassTracker(std::size_t n, double x_min, double x_max, int bins, PassCriterion c)
+    : flowing_(n, 0), entry_x_(n, NAN), entry_t_(n, NAN), x_min_(x_min), x_max_(x_max), bins_(bins), c_(c) {
+  if (!(x_max > x_min) || bins < 1) throw std::invalid_argument("PassTracker: need x_max > x_min and bins >= 1");
+  if (!(c.enter > c.leave && c.leave >= 0)) throw std::invalid_argument("PassTracker: need enter > leave >= 0");
+  for (auto& a : acc_) a.assign(static_cast<std::size_t>(bins), {});
+}
+
+void PassTracker::observe(double t, const Particles& p, double omega) {
+  const bool first = !primed_;
+  primed_ = true;
+  for (std::size_t i = 0; i < flowing_.size() && i < p.size(); ++i) {
+    if (p.fixed(i) || p.species[i] < 0) continue;
+    const Vec3 r = p.position(i), v = p.velocity(i);
+    if (first) {  // already in the layer when tracking starts: its entry was not seen
+      flowing_[i] = departs_from_rotation(r, v, omega, c_.enter) ? 1 : 0;
+      continue;
+    }
+    if (flowing_[i]) {
+      if (!departs_from_rotation(r, v, omega, c_.leave)) flowing_[i] = 0;
+      continue;
+    }
+    if (!departs_from_rotation(r, v, omega, c_.enter)) continue;
+    flowing_[i] = 1;  // an entry: closes the previous pass, opens the next
+    if (std::isfinite(entry_x_[i])) {
+      const double w = (x_max_ - x_min_) / bins_;
+      const int b = static_cast<int>(std::floor((entry_x_[i] - x_min_) / w));
+      if (b >= 0 && b < bins_) {
+        auto& a = acc_[p.species[i] == kLarge ? 1 : 0][static_cast<std::size_t>(b)];
+        const double dx = r.x - entry_x_[i];
+        a.n += 1;
+        a.sum += dx;
+        a.sum2 += dx * dx;
+        a.period += t - entry_t_[i];
+        ++passes_;
+      }
+    }
+    entry_x_[i] = r.x;
+    entry_t_[i] = t;
+  }
+}
+
+std::size_t PassTracker::in_layer() const {
+  std::size_t n = 0;
+  for (auto f : flowing_) n += f;
+  return n;
+}
+
+DriftColumns PassTracker::table(std::size_t min_count) const {
+  DriftColumns d;
+  const double w = (x_max_ - x_min_) / bins_, m = static_cast<double>(min_count);
+  for (int b = 0; b < bins_; ++b) {
+    const auto& s = acc_[0][static_cast<std::size_t>(b)];
+    const auto& l = acc_[1][static_cast<std::size_t>(b)];
+    if (s.n < std::max(2.0, m) || l.n < std::max(2.0, m)) continue;
+    auto mean = [](const Acc& a) { return a.sum / a.n; };
+    auto var = [&](const Acc& a) { return std::max(0.0, (a.sum2 - a.sum * a.sum / a.n) / (a.n - 1)); };
+    d.x_m.push_back(x_min_ + (b + 0.5) * w);
+    d.mean_dx_small_m.push_back(mean(s));
+    d.mean_dx_large_m.push_back(mean(l));
+    d.var_dx_small_m2.push_back(var(s));
+    d.var_dx_large_m2.push_back(var(l));
+    d.pass_period_small_s.push_back(s.period / s.n);
+    d.pass_period_large_s.push_back(l.period / l.n);
+    d.pass_period_s.push_back((s.period + l.period) / (s.n + l.n));
+    d.n_small.push_back(s.n);
+    d.n_large.push_back(l.n);
+    d.se_dx_small_m.push_back(std::sqrt(var(s) / s.n));
+    d.se_dx_large_m.push_back(std::sqrt(var(l) / l.n));
+  }
+  return d;
+}
+
+void write_drift_csv(const std::string& path, const DriftColumns& d) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    f << "x_m,mean_dx_small_m,mean_dx_large_m,var_dx_small_m2,var_dx_large_m2,pass_period_s,"
+         "pass_period_small_s,pass_period_large_s,n_small,n_large\n";
+    char line[512];
+    for (std::size_t k = 0; k < d.x_m.size(); ++k) {
+      std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.0f,%.0f\n",
+                    d.x_m[k], d.mean_dx_small_m[k], d.mean_dx_large_m[k], d.var_dx_small_m2[k],
+                    d.var_dx_large_m2[k], d.pass_period_s[k], d.pass_period_small_s[k],
+                    d.pass_period_large_s[k], d.n_small[k], d.n_large[k]);
+      f << line;
+    }
+    if (!f) throw std::runtime_error("writing " + tmp + " failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace dem
