@@ -11,6 +11,7 @@ add_library(dem
   src/analysis.cpp
   src/run.cpp
   src/combine.cpp
+  src/drift.cpp
   src/bench.cpp
   # I/O: case files, provenance, run file, pictures
   src/case_reader.cpp

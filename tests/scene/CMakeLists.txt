@@ -9,3 +9,4 @@ tumbler_gtest(scene_combine_test SOURCES combine_test.cpp LIBS dem LABEL fast TI
 # The same tests with the paper's contact (Δt_c = 1e-4 s, Δt = Δt_c/50): the long tier.
 tumbler_gtest(scene_run_paper_test SOURCES scene_run_test.cpp LIBS dem LABEL long TIMEOUT 7200)
 target_compile_definitions(scene_run_paper_test PRIVATE TUMBLER_PAPER_TIER)
+tumbler_gtest(scene_drift_test SOURCES drift_test.cpp LIBS dem LABEL fast TIMEOUT 120)
