@@ -26,6 +26,8 @@ void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
               s.slumping ? "slumps (intermittent)" : "continuous flow", s.bed_corotation, s.corotation);
   if (s.slipping || s.slumping)
     std::printf("                     the paper excludes slipping or slumping beds from its results\n");
+  std::printf("per-pass drift       %llu passes binned by entry x (/drift, *_drift.csv)\n",
+              static_cast<unsigned long long>(s.passes));
   std::printf("radial segregation   %s\n", s.radially_segregated ? "yes (large particles at the surface)" : "not yet");
   std::printf("energy budget        max |dE - W + D| / W = %.3g (tolerance 5 dt/tc = %.3g) %s\n",
               s.energy_residual_max, s.energy_tolerance,

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "dem/analysis.hpp"
+#include "dem/drift.hpp"
 #include "dem/filling.hpp"
 #include "dem/pictures.hpp"
 #include "dem/provenance.hpp"
@@ -111,12 +112,14 @@ RunState load_state(std::istream& in) {
 }
 
 // Writes the checkpoint beside the output, atomically (temporary name, then rename).
-void write_checkpoint(const std::string& path, const Simulation& sim, const RunState& st) {
+void write_checkpoint(const std::string& path, const Simulation& sim, const RunState& st,
+                      const PassTracker& tracker) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
     save_state(f, st);
+    tracker.save(f);
     sim.save(f);
     if (!f) throw std::runtime_error("writing checkpoint " + tmp + " failed");
   }
@@ -153,12 +156,15 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
 
   // --- state: fresh, or from the checkpoint -----------------------------------------------
   RunState st;
+  // Per-pass drift over the whole rotation, in 20 bins of entry x (docs/tumbler-scene.md).
+  PassTracker tracker(0, -c.radius, c.radius, 20, PassCriterion::for_tumbler(c.omega(), c.radius));
   std::optional<Simulation> sim;
   std::optional<RunFile> file;
   if (o.resume) {
     std::ifstream f(ckpt, std::ios::binary);
     if (!f) throw std::runtime_error("--resume: no checkpoint " + ckpt + " (the run never reached one; start it again)");
     st = load_state(f);
+    tracker.load(f);
     sim.emplace(build_scene(c, Particles{}));
     sim->load(f);
     const std::string stored = read_attribute_string(o.output + ".partial", "case_toml");
@@ -209,7 +215,9 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     st.rotation_step0 = sim->steps();
     st.energy0 = sim->mechanical_energy();
     st.ledger0 = sim->energy_ledger();
-    write_checkpoint(ckpt, *sim, st);
+    tracker = PassTracker(sim->particles().size(), -c.radius, c.radius, 20,
+                          PassCriterion::for_tumbler(c.omega(), c.radius));
+    write_checkpoint(ckpt, *sim, st, tracker);
   }
 
   // --- rotation ---------------------------------------------------------------------------
@@ -218,7 +226,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   const std::uint64_t total = std::llround(c.duration / c.dt());
   const auto tk = [&](std::uint64_t k) { return static_cast<double>(k) * c.dt(); };
   const std::uint64_t k_series = every(c.series_interval), k_profile = every(c.profile_interval),
-                      k_snap = every(c.snapshot_interval);
+                      k_snap = every(c.snapshot_interval), k_drift = every(0.005);
   const double dl = c.large.diameter, outer = c.radius + (c.wall == WallKind::rough ? c.wall_particle_diameter : 0.0);
   const auto planes = uniform_planes(-c.radius, c.radius, 200);
   std::size_t nfree = 0;
@@ -266,6 +274,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
         throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler at t = " +
                                  std::to_string(tk(k)) + " s; the last good checkpoint is " + ckpt);
     }
+    if (k % k_drift == 0) tracker.observe(tk(k), S.particles(), c.omega());
     if (k % k_profile == 0) {
       const auto prof = axial_profile(S.particles(), planes);
       file->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
@@ -284,7 +293,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     if (std::chrono::duration<double>(now - last_ckpt).count() > c.checkpoint_wall_seconds) {
       file->write_series(st.series);
       file->flush();
-      write_checkpoint(ckpt, S, st);
+      write_checkpoint(ckpt, S, st, tracker);
       last_ckpt = now;
     }
     if (o.stop_after_wall_seconds > 0 &&
@@ -344,7 +353,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   file->write_series(st.series);
   if (stopped_early) {
     file->flush();
-    write_checkpoint(ckpt, S, st);
+    write_checkpoint(ckpt, S, st, tracker);
     log << "stopped after " << wall_s << " s wall at t = " << sum.simulated << " s; resume with --resume\n";
     return sum;  // RunFile closes as .partial (complete = 0)
   }
@@ -357,6 +366,19 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
                           {"slumping", std::int64_t(sum.slumping)},
                           {"energy_residual_max", sum.energy_residual_max}};
   for (const auto& [k, v] : result) file->set_attribute(k, v);
+  // The drift table in the reduced model's format: /drift in the run file and a CSV beside it.
+  const DriftColumns drift = tracker.table();
+  if (!drift.x_m.empty()) {
+    file->write_table("drift", {{"x_m", drift.x_m}, {"mean_dx_small_m", drift.mean_dx_small_m},
+                                {"mean_dx_large_m", drift.mean_dx_large_m}, {"var_dx_small_m2", drift.var_dx_small_m2},
+                                {"var_dx_large_m2", drift.var_dx_large_m2}, {"pass_period_s", drift.pass_period_s},
+                                {"pass_period_small_s", drift.pass_period_small_s},
+                                {"pass_period_large_s", drift.pass_period_large_s}, {"n_small", drift.n_small},
+                                {"n_large", drift.n_large}, {"se_dx_small_m", drift.se_dx_small_m},
+                                {"se_dx_large_m", drift.se_dx_large_m}});
+    write_drift_csv(base_of(o.output) + "_drift.csv", drift);
+  }
+  sum.passes = tracker.passes();
   const auto prof = axial_profile(S.particles(), planes);
   if (o.pictures && c.pictures) {
     const std::string b = base_of(o.output);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ class PassTracker {
   DriftColumns table(std::size_t min_count = 5) const;
   std::uint64_t passes() const { return passes_; }
   std::size_t in_layer() const;  // particles currently in the flowing layer
+  // Exact state for the run's checkpoints.
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
 
  private:
   struct Acc {
