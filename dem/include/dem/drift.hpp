@@ -20,9 +20,11 @@ namespace dem {
 
 struct PassCriterion {
   double enter = 0.0, leave = 0.0;  // [m/s]
-  // Thresholds as fractions of ω R: enter at 0.25 ω R, leave at 0.1 ω R.
+  // Enter above 0.5 ω R, leave below 0.05 ω R. Chosen against the solid-body pass period
+  // 2A/(ωL²) (docs/tumbler-scene.md): 0.25/0.1 counted re-entries from rattling at the layer's
+  // base (passes of 0.2 s against 1.46 s on the 2.5 cm CI scene); 0.5/0.05 gives 1.0–1.5 s.
   static PassCriterion for_tumbler(double omega, double radius) {
-    return {0.25 * omega * radius, 0.10 * omega * radius};
+    return {0.5 * omega * radius, 0.05 * omega * radius};
   }
 };
 
