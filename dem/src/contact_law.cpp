@@ -44,44 +44,4 @@ double ContactLaw::stable_time_step() const {
   return 2.0 / w * (std::sqrt(1.0 + z * z) - z);
 }
 
-ContactLaw::Output ContactLaw::evaluate(const Input& in, const Vec3& history, double dt) const {
-  const Vec3& n = in.normal;
-  const double vn = dot(in.velocity, n);
-  double fn = in.m_eff * (w0sq_ * in.overlap - 2.0 * gamma_ * vn);
-  if (p_.clamp_attraction) fn = std::max(fn, 0.0);
-  const double fn_plus = std::max(fn, 0.0);
-
-  // Keep ζ in the current tangent plane with its length unchanged (the pair has rotated).
-  Vec3 zeta = history;
-  if (!p_.faults.history_not_rotated) {
-    const double len2 = norm2(zeta);
-    zeta -= dot(zeta, n) * n;
-    const double plane2 = norm2(zeta);
-    if (plane2 > 0.0) zeta *= std::sqrt(len2 / plane2);
-  }
-  const Vec3 vt = in.velocity - vn * n;
-  zeta += vt * dt;
-
-  const double ks = p_.stiffness_ratio * in.m_eff * w0sq_;
-  const double cap = in.friction * fn_plus;
-  Vec3 ft;
-  if (p_.tangential == TangentialModel::cundall_strack) {
-    ft = -ks * zeta;
-    const double ft_len = norm(ft);
-    if (ft_len > cap && !p_.faults.no_coulomb_cap) {
-      // Sliding: the spring is stretched only as far as Coulomb allows.
-      zeta = ks > 0.0 ? zeta * (cap / ft_len) : Vec3{};
-      ft = -ks * zeta;
-    }
-  } else {
-    // Literal form: magnitude min(μ F_n⁺, k_s|ζ|), direction opposite to the current sliding
-    // velocity; ζ = ∫ V_s dt is not rescaled.
-    const double vt_len = norm(vt);
-    double mag = ks * norm(zeta);
-    if (!p_.faults.no_coulomb_cap) mag = std::min(mag, cap);
-    ft = vt_len > 0.0 ? vt * (-mag / vt_len) : Vec3{};
-  }
-  return {fn * n + ft, ft, fn, zeta};
-}
-
 }  // namespace dem
