@@ -8,6 +8,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "dem/binary_io.hpp"
 #include "dem/filling.hpp"
 
 namespace dem {
@@ -89,23 +90,10 @@ DriftColumns PassTracker::table(std::size_t min_count) const {
   return d;
 }
 
-namespace {
-template <class T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
-  const std::uint64_t n = v.size();
-  o.write(reinterpret_cast<const char*>(&n), sizeof n);
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
-template <class T>
-void get_vec(std::istream& in, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  in.read(reinterpret_cast<char*>(&n), sizeof n);
-  if (!in || n > (1ULL << 32)) throw std::runtime_error("checkpoint: drift tracker is corrupt");
-  v.resize(n);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  if (!in) throw std::runtime_error("checkpoint: drift tracker is truncated");
-}
-}  // namespace
+using binary::get;
+using binary::get_vec;
+using binary::put;
+using binary::put_vec;
 
 void PassTracker::save(std::ostream& o) const {
   put_vec(o, flowing_);
@@ -113,8 +101,8 @@ void PassTracker::save(std::ostream& o) const {
   put_vec(o, entry_t_);
   put_vec(o, acc_[0]);
   put_vec(o, acc_[1]);
-  o.write(reinterpret_cast<const char*>(&passes_), sizeof passes_);
-  o.write(reinterpret_cast<const char*>(&primed_), sizeof primed_);
+  put(o, passes_);
+  put(o, primed_);
 }
 
 void PassTracker::load(std::istream& in) {
@@ -123,9 +111,9 @@ void PassTracker::load(std::istream& in) {
   get_vec(in, entry_t_);
   get_vec(in, acc_[0]);
   get_vec(in, acc_[1]);
-  in.read(reinterpret_cast<char*>(&passes_), sizeof passes_);
-  in.read(reinterpret_cast<char*>(&primed_), sizeof primed_);
-  if (!in || acc_[0].size() != static_cast<std::size_t>(bins_))
+  get(in, passes_);
+  get(in, primed_);
+  if (acc_[0].size() != static_cast<std::size_t>(bins_))
     throw std::runtime_error("checkpoint: drift tracker does not match the case");
 }
 

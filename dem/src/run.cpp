@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "dem/analysis.hpp"
+#include "dem/binary_io.hpp"
 #include "dem/drift.hpp"
 #include "dem/filling.hpp"
 #include "dem/pictures.hpp"
@@ -68,46 +69,35 @@ struct RunState {
 };
 
 void save_state(std::ostream& o, const RunState& s) {
-  auto put = [&](const auto& v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); };
-  put(kCkptMagic);
-  put(static_cast<std::uint64_t>(s.series.size()));
+  using binary::put;
+  put(o, kCkptMagic);
+  put(o, static_cast<std::uint64_t>(s.series.size()));
   for (const auto& [name, v] : s.series) {
-    put(static_cast<std::uint64_t>(name.size()));
-    o.write(name.data(), static_cast<std::streamsize>(name.size()));
-    put(static_cast<std::uint64_t>(v.size()));
-    o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(double)));
+    binary::put_vec(o, std::vector<char>(name.begin(), name.end()));
+    binary::put_vec(o, v);
   }
-  put(s.rotation_step0);
-  put(s.energy0);
-  put(s.ledger0);
-  put(s.achieved_fill);
+  put(o, s.rotation_step0);
+  put(o, s.energy0);
+  put(o, s.ledger0);
+  put(o, s.achieved_fill);
 }
 
 RunState load_state(std::istream& in) {
-  auto get = [&](auto& v) {
-    in.read(reinterpret_cast<char*>(&v), sizeof v);
-    if (!in) throw std::runtime_error("checkpoint is truncated");
-  };
+  using binary::get;
   RunState s;
   std::uint64_t magic = 0, n = 0;
-  get(magic);
+  get(in, magic);
   if (magic != kCkptMagic) throw std::runtime_error("not a tumbler run checkpoint");
-  get(n);
+  get(in, n);
   for (std::uint64_t k = 0; k < n; ++k) {
-    std::uint64_t len = 0, m = 0;
-    get(len);
-    std::string name(len, '\0');
-    in.read(name.data(), static_cast<std::streamsize>(len));
-    get(m);
-    std::vector<double> v(m);
-    in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(m * sizeof(double)));
-    if (!in) throw std::runtime_error("checkpoint is truncated");
-    s.series[name] = std::move(v);
+    std::vector<char> name;
+    binary::get_vec(in, name);
+    binary::get_vec(in, s.series[std::string(name.begin(), name.end())]);
   }
-  get(s.rotation_step0);
-  get(s.energy0);
-  get(s.ledger0);
-  get(s.achieved_fill);
+  get(in, s.rotation_step0);
+  get(in, s.energy0);
+  get(in, s.ledger0);
+  get(in, s.achieved_fill);
   return s;
 }
 

@@ -1,5 +1,7 @@
 #include "dem/simulation.hpp"
 
+#include "dem/binary_io.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -393,29 +395,10 @@ namespace dem {
 namespace {
 constexpr std::uint64_t kMagic = 0x31544b4843534454ULL;  // "TDSCHKT1"
 
-template <class T>
-void put(std::ostream& o, const T& v) {
-  o.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void get(std::istream& in, T& v) {
-  in.read(reinterpret_cast<char*>(&v), sizeof v);
-  if (!in) throw std::runtime_error("checkpoint is truncated");
-}
-template <class T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
-  put(o, static_cast<std::uint64_t>(v.size()));
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
-}
-template <class T>
-void get_vec(std::istream& in, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  get(in, n);
-  if (n > (1ULL << 34)) throw std::runtime_error("checkpoint is corrupt (array size)");
-  v.resize(n);
-  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  if (!in) throw std::runtime_error("checkpoint is truncated");
-}
+using binary::get;
+using binary::get_vec;
+using binary::put;
+using binary::put_vec;
 }  // namespace
 
 void Simulation::save(std::ostream& o) const {

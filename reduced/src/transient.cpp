@@ -52,7 +52,7 @@ TransientResult run_transient(const FiniteVolumeModel& model, const TransientOpt
     previous = c;
     if (t >= scale && change < threshold) r.steady = true;
     if (fixed ? k + 1 == static_cast<int>(opt.sample_times.size()) : r.steady) break;
-    if (t > opt.max_time * scale) break;
+    if (!fixed && t > opt.max_time * scale) break;  // fixed times: exactly those, all of them
   }
   r.stats = solver.stats();
   r.t_end = r.times.back();
