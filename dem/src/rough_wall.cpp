@@ -1,5 +1,7 @@
 #include "dem/rough_wall.hpp"
 
+#include "dem/cell_list.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -18,42 +20,36 @@ class Grid {
   Grid(const std::vector<Vec3>& pts, double cell) : pts_(pts), cell_(cell) {
     for (std::size_t i = 0; i < pts.size(); ++i) cells_[key(pts[i])].push_back(i);
   }
-  // Distance to the nearest point, searching ±reach cells.
-  double nearest(const Vec3& q, int reach = 2, std::size_t skip = SIZE_MAX) const {
+  // Index of the nearest point within ±2 cells (other than `skip`); SIZE_MAX if none.
+  std::size_t nearest_index(const Vec3& q, std::size_t skip = SIZE_MAX) const {
     double best = INFINITY;
-    const long cx = c(q.x), cy = c(q.y), cz = c(q.z);
-    for (long a = -reach; a <= reach; ++a)
-      for (long b = -reach; b <= reach; ++b)
-        for (long d = -reach; d <= reach; ++d) {
-          const auto it = cells_.find(pack(cx + a, cy + b, cz + d));
-          if (it == cells_.end()) continue;
-          for (auto i : it->second)
-            if (i != skip) best = std::min(best, norm(pts_[i] - q));
-        }
-    return best;
-  }
-  Vec3 nearest_point(const Vec3& q) const {
-    double best = INFINITY;
-    Vec3 p;
+    std::size_t found = SIZE_MAX;
     const long cx = c(q.x), cy = c(q.y), cz = c(q.z);
     for (long a = -2; a <= 2; ++a)
       for (long b = -2; b <= 2; ++b)
         for (long d = -2; d <= 2; ++d) {
-          const auto it = cells_.find(pack(cx + a, cy + b, cz + d));
+          const auto it = cells_.find(sparse_cell_key(cx + a, cy + b, cz + d));
           if (it == cells_.end()) continue;
           for (auto i : it->second)
-            if (const double r = norm(pts_[i] - q); r < best) { best = r; p = pts_[i]; }
+            if (const double r = norm(pts_[i] - q); i != skip && r < best) {
+              best = r;
+              found = i;
+            }
         }
-    return p;
+    return found;
+  }
+  double nearest(const Vec3& q, std::size_t skip = SIZE_MAX) const {
+    const std::size_t i = nearest_index(q, skip);
+    return i == SIZE_MAX ? INFINITY : norm(pts_[i] - q);
+  }
+  Vec3 nearest_point(const Vec3& q) const {
+    const std::size_t i = nearest_index(q);
+    return i == SIZE_MAX ? Vec3{} : pts_[i];
   }
 
  private:
   long c(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static std::uint64_t pack(long a, long b, long d) {
-    return (static_cast<std::uint64_t>(a & 0x1FFFFF) << 42) |
-           (static_cast<std::uint64_t>(b & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(d & 0x1FFFFF);
-  }
-  std::uint64_t key(const Vec3& p) const { return pack(c(p.x), c(p.y), c(p.z)); }
+  std::uint64_t key(const Vec3& p) const { return sparse_cell_key(c(p.x), c(p.y), c(p.z)); }
   const std::vector<Vec3>& pts_;
   double cell_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
@@ -70,18 +66,14 @@ void relax(std::vector<Vec3>& pts, double rc, double d) {
   for (int it = 0; it < 60; ++it) {
     std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
     auto cell = [&](double v) { return static_cast<long>(std::floor(v / d)); };
-    auto pack = [](long a, long b, long c) {
-      return (static_cast<std::uint64_t>(a & 0x1FFFFF) << 42) |
-             (static_cast<std::uint64_t>(b & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(c & 0x1FFFFF);
-    };
-    for (std::size_t i = 0; i < pts.size(); ++i) cells[pack(cell(pts[i].x), cell(pts[i].y), cell(pts[i].z))].push_back(i);
+    for (std::size_t i = 0; i < pts.size(); ++i) cells[sparse_cell_key(cell(pts[i].x), cell(pts[i].y), cell(pts[i].z))].push_back(i);
     std::fill(move.begin(), move.end(), Vec3{});
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const long cx = cell(pts[i].x), cy = cell(pts[i].y), cz = cell(pts[i].z);
       for (long a = -1; a <= 1; ++a)
         for (long b = -1; b <= 1; ++b)
           for (long c = -1; c <= 1; ++c) {
-            const auto f = cells.find(pack(cx + a, cy + b, cz + c));
+            const auto f = cells.find(sparse_cell_key(cx + a, cy + b, cz + c));
             if (f == cells.end()) continue;
             for (auto j : f->second) {
               if (j == i) continue;
@@ -127,7 +119,7 @@ RoughWallStats rough_wall_stats(const RoughWall& w, std::size_t samples, unsigne
   const Grid grid(w.centres, dw);
   st.nearest_min = INFINITY;
   for (std::size_t i = 0; i < w.centres.size(); ++i) {
-    const double d = grid.nearest(w.centres[i], 2, i);
+    const double d = grid.nearest(w.centres[i], i);
     st.nearest_mean += d / static_cast<double>(w.centres.size());
     st.nearest_min = std::min(st.nearest_min, d);
     st.nearest_max = std::max(st.nearest_max, d);

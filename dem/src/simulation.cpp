@@ -76,21 +76,17 @@ void Simulation::mark_active_fixed() {
   }
   if (!any_fixed) return;
   const double w = 2.0 * rmax + s_.skin;
-  auto key = [](long a, long b, long c) {
-    return (static_cast<std::uint64_t>(a & 0x1FFFFF) << 42) |
-           (static_cast<std::uint64_t>(b & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(c & 0x1FFFFF);
-  };
   auto cell = [&](double v) { return static_cast<long>(std::floor(v / w)); };
   std::unordered_set<std::uint64_t> occupied;
   for (std::size_t i = 0; i < n; ++i)
-    if (!p_.fixed(i)) occupied.insert(key(cell(p_.x[i]), cell(p_.y[i]), cell(p_.z[i])));
+    if (!p_.fixed(i)) occupied.insert(sparse_cell_key(cell(p_.x[i]), cell(p_.y[i]), cell(p_.z[i])));
   for (std::size_t i = 0; i < n; ++i) {
     if (!p_.fixed(i)) continue;
     const long cx = cell(p_.x[i]), cy = cell(p_.y[i]), cz = cell(p_.z[i]);
     bool near = false;
     for (long a = -1; a <= 1 && !near; ++a)
       for (long b = -1; b <= 1 && !near; ++b)
-        for (long c = -1; c <= 1 && !near; ++c) near = occupied.count(key(cx + a, cy + b, cz + c)) > 0;
+        for (long c = -1; c <= 1 && !near; ++c) near = occupied.count(sparse_cell_key(cx + a, cy + b, cz + c)) > 0;
     include_[i] = near ? 1 : 0;
     active_fixed_ += near ? 1 : 0;
   }

@@ -26,6 +26,13 @@ class CellList {
   std::vector<std::uint32_t> cell_of_, start_, order_;
 };
 
+// A hash key for cell (a, b, c) of an unbounded grid (21 bits a coordinate, wrapping far out):
+// for sparse grids kept in hash maps (rough-wall geometry, which wall particles are near the bed).
+inline std::uint64_t sparse_cell_key(long a, long b, long c) {
+  return (static_cast<std::uint64_t>(a & 0x1FFFFF) << 42) |
+         (static_cast<std::uint64_t>(b & 0x1FFFFF) << 21) | static_cast<std::uint64_t>(c & 0x1FFFFF);
+}
+
 // The same pairs by the O(N²) search, for testing the cell list.
 std::vector<Pair> find_pairs_brute_force(const Particles& p, double skin);
 
