@@ -155,7 +155,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     if (!f) throw std::runtime_error("--resume: no checkpoint " + ckpt + " (the run never reached one; start it again)");
     st = load_state(f);
     tracker.load(f);
-    sim.emplace(build_scene(c, Particles{}));
+    sim.emplace(Particles{}, c.contact, settings_of(c));  // load() brings the walls back
     sim->load(f);
     const std::string stored = read_attribute_string(o.output + ".partial", "case_toml");
     if (stored != to_toml(c))
