@@ -19,6 +19,13 @@ option(TUMBLER_TESTS "Build the unit, property and verification tests" ON)
 add_library(tumbler_warnings INTERFACE)
 target_compile_options(tumbler_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion)
+# Arithmetic: no contraction into FMA (a multiply-add rounds once, so sums would depend on the
+# instruction set); no errno from sqrt and no trapping floating point (we never read errno or
+# the FP exception flags; both let the pair kernel's selects run in SIMD lanes). With these the
+# trajectories are bit-identical whatever TUMBLER_ARCH is (docs/performance.md).
+set(TUMBLER_ARCH "x86-64-v3" CACHE STRING "-march for our targets (empty: the compiler's default)")
+target_compile_options(tumbler_warnings INTERFACE -ffp-contract=off -fno-math-errno -fno-trapping-math
+  $<$<BOOL:${TUMBLER_ARCH}>:-march=${TUMBLER_ARCH}>)
 if(TUMBLER_SANITIZE)
   target_compile_options(tumbler_warnings INTERFACE -fsanitize=address,undefined
     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

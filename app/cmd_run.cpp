@@ -55,6 +55,7 @@ void add_run_command(CLI::App& root) {
   cmd->add_option("--bed", o->bed_in, "start from a settled bed file instead of filling")->check(CLI::ExistingFile);
   cmd->add_option("--save-bed", o->bed_out, "write the settled bed to this file");
   cmd->add_option("--stop-after", o->stop_after_wall_seconds, "stop after this many wall seconds (resumable)");
+  cmd->add_flag("--until-settled", o->until_settled, "end the run as soon as the settled test passes (checked every 5 s from t = 100 s)");
   cmd->add_flag("--no-pictures", *no_pictures, "skip the PNG pictures");
   cmd->add_flag("--quiet", *quiet, "no progress line");
   cmd->callback([o, no_pictures, quiet] {

@@ -4,6 +4,7 @@ add_library(dem
   src/walls.cpp
   src/cell_list.cpp
   src/simulation.cpp
+  src/simulation_forces.cpp
   # the tumbler scene
   src/rough_wall.cpp
   src/filling.cpp
@@ -37,6 +38,10 @@ endif()
 # Provenance (dem/provenance.hpp): regenerated on every build so the git revision is current.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _dem_config)
 set(_dem_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_dem_config}} -std=c++${CMAKE_CXX_STANDARD}")
+string(APPEND _dem_flags " -ffp-contract=off -fno-math-errno -fno-trapping-math")
+if(TUMBLER_ARCH)
+  string(APPEND _dem_flags " -march=${TUMBLER_ARCH}")
+endif()
 if(TUMBLER_SANITIZE)
   string(APPEND _dem_flags " -fsanitize=address,undefined")
 endif()

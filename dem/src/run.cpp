@@ -42,7 +42,13 @@ SettledTest settled_test(const std::vector<double>& t, const std::vector<double>
   for (double v : w) var += (v - s.i_inf) * (v - s.i_inf);
   s.fluctuation = std::sqrt(var / static_cast<double>(n - 1));
   s.change = mean(w.end() - static_cast<long>(edge), w.end()) - mean(w.begin(), w.begin() + static_cast<long>(edge));
-  s.settled = std::fabs(s.change) < 2.0 * s.fluctuation;
+  // A turning point (I dips, then recovers towards an LSL asymptote) has ends that agree; the
+  // window's thirds do not: their means must also agree to within one fluctuation.
+  const double t1 = mean(w.begin(), w.begin() + static_cast<long>(n / 3)),
+               t2 = mean(w.begin() + static_cast<long>(n / 3), w.begin() + static_cast<long>(2 * n / 3)),
+               t3 = mean(w.begin() + static_cast<long>(2 * n / 3), w.end());
+  s.thirds_spread = std::max({t1, t2, t3}) - std::min({t1, t2, t3});
+  s.settled = std::fabs(s.change) < 2.0 * s.fluctuation && s.thirds_spread < s.fluctuation;
   // Standard error of the mean from five block means (the samples are correlated).
   double bm[5], bmean = 0;
   for (int b = 0; b < 5; ++b) {
@@ -213,7 +219,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   // --- rotation ---------------------------------------------------------------------------
   Simulation& S = *sim;
   const auto every = [&](double seconds) { return std::max<std::uint64_t>(1, std::llround(seconds / c.dt())); };
-  const std::uint64_t total = std::llround(c.duration / c.dt());
+  std::uint64_t total = std::llround(c.duration / c.dt());
   const auto tk = [&](std::uint64_t k) { return static_cast<double>(k) * c.dt(); };
   const std::uint64_t k_series = every(c.series_interval), k_profile = every(c.profile_interval),
                       k_snap = every(c.snapshot_interval), k_drift = every(0.005);
@@ -265,6 +271,12 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
                                  std::to_string(tk(k)) + " s; the last good checkpoint is " + ckpt);
     }
     if (k % k_drift == 0) tracker.observe(tk(k), S.particles(), c.omega());
+    // --until-settled: from two windows on, every 5 s, end the run (complete) once settled.
+    if (o.until_settled && k % every(5.0) == 0 && tk(k) >= 2.0 * kSettledWindow &&
+        settled_test(st.series.at("time"), st.series.at("segregation_index"), kSettledWindow).settled) {
+      log << "settled test passed at t = " << tk(k) << " s: run ends here (--until-settled)\n";
+      total = k;
+    }
     if (k % k_profile == 0) {
       const auto prof = axial_profile(S.particles(), planes);
       file->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
@@ -334,7 +346,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   for (double r : s.at("energy_residual")) sum.energy_residual_max = std::max(sum.energy_residual_max, std::fabs(r));
   const auto& rs = s.at("radial_segregation");
   sum.radially_segregated = !rs.empty() && rs.back() > kRadialThreshold;
-  sum.settled = settled_test(t, s.at("segregation_index"), std::min(50.0, 0.5 * c.duration));
+  sum.settled = settled_test(t, s.at("segregation_index"), std::min(kSettledWindow, 0.5 * c.duration));
   if (!sum.settled.settled) sum.pattern = "transient";
   else if (sum.settled.i_inf > kPatternThreshold) sum.pattern = "LSL";
   else if (sum.settled.i_inf < -kPatternThreshold) sum.pattern = "SLS";

@@ -130,169 +130,10 @@ void Simulation::rebuild() {
     else cand[a++].history = wall_candidates_[b++].history;
   }
   wall_candidates_ = std::move(cand);
+  refresh_pair_constants();
   x0_ = p_.x;
   y0_ = p_.y;
   z0_ = p_.z;
-}
-
-void Simulation::account(EnergyLedger& ledger, double m_eff, const Vec3& n, const Vec3& vel,
-                         const Vec3& old_history, const ContactLaw::Output& out) const {
-  const double vn = dot(vel, n);
-  ledger.dashpot += 2.0 * law_.gamma() * m_eff * vn * vn * s_.dt;
-  // Tangential: what the force takes from the bodies minus what the spring stores; positive
-  // when it slides (Coulomb slip), O(Δt²) while it sticks.
-  const double ks = law_.tangential_stiffness(m_eff);
-  ledger.friction += -dot(out.tangential_force, vel - vn * n) * s_.dt -
-                     0.5 * ks * (norm2(out.history) - norm2(old_history));
-}
-
-void Simulation::force_lane(int lane, Lane& out) {
-  // Lane 0 accumulates straight into the particle arrays, the others into their own buffers;
-  // the lanes' shares of pairs and wall contacts are fixed, so the sums do not depend on how
-  // many threads run them.
-  double* F[6] = {p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
-  if (lane > 0)
-    for (int c = 0; c < 6; ++c) F[c] = out.force.data() + static_cast<std::size_t>(c) * p_.size();
-  auto add_force = [&](std::uint32_t i, const Vec3& f, const Vec3& t) {
-    F[0][i] += f.x; F[1][i] += f.y; F[2][i] += f.z;
-    F[3][i] += t.x; F[4][i] += t.y; F[5][i] += t.z;
-  };
-  const bool mass_fault = law_.parameters().faults.mass_not_reduced;
-  const double ks_ratio = law_.parameters().stiffness_ratio;
-  const std::size_t np = pairs_.size(), nw = wall_candidates_.size();
-  const std::size_t p0 = np * lane / kLanes, p1 = np * (lane + 1) / kLanes;
-  const std::size_t w0 = nw * lane / kLanes, w1 = nw * (lane + 1) / kLanes;
-  const auto t_pairs = timing_ ? Clock::now() : Clock::time_point{};
-
-  for (std::size_t k = p0; k < p1; ++k) {
-    const auto [i, j] = pairs_[k];
-    const Vec3 d = p_.position(i) - p_.position(j);
-    const double reach = p_.radius[i] + p_.radius[j];
-    const double dist2 = norm2(d);
-    if (dist2 >= reach * reach) {
-      // The contact opened (or never formed): forget its history, and its spring energy.
-      if (track_energy_ && norm2(pair_history_[k]) > 0.0) {
-        const double m = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
-        out.ledger.spring_lost += 0.5 * law_.tangential_stiffness(m) * norm2(pair_history_[k]);
-      }
-      pair_history_[k] = {};
-      continue;
-    }
-    const double dist = std::sqrt(dist2);
-    const Vec3 nrm = d / dist;
-    const double overlap = reach - dist;
-    const double ai = p_.radius[i] - 0.5 * overlap, aj = p_.radius[j] - 0.5 * overlap;
-    const Vec3 vel = (p_.velocity(i) + cross(p_.spin(i), -ai * nrm)) -
-                     (p_.velocity(j) + cross(p_.spin(j), aj * nrm));
-    double m_eff = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
-    if (mass_fault) m_eff = p_.fixed(i) ? p_.mass[j] : p_.mass[i];
-    const double mu = (p_.fixed(i) || p_.fixed(j)) ? s_.friction_fixed : s_.friction;
-    const auto res = law_.evaluate({nrm, overlap, vel, m_eff, mu}, pair_history_[k], s_.dt);
-    if (track_energy_) {
-      account(out.ledger, m_eff, nrm, vel, pair_history_[k], res);
-      if (p_.fixed(i) || p_.fixed(j)) {
-        // The wall particle's contact point moves with the rigid wall: ω × r_c.
-        const bool i_fixed = p_.fixed(i);
-        const double a = i_fixed ? ai : aj;
-        const std::uint32_t f = i_fixed ? i : j;
-        const Vec3 vwall = p_.velocity(f) + cross(p_.spin(f), (i_fixed ? -a : a) * nrm);
-        const Vec3 force_on_free = i_fixed ? -res.force : res.force;
-        out.ledger.wall_work += dot(force_on_free, vwall) * s_.dt;
-      }
-    }
-    pair_history_[k] = res.history;
-    const Vec3 arm_t = cross(nrm, res.tangential_force);
-    add_force(i, res.force, -ai * arm_t);
-    add_force(j, -res.force, -aj * arm_t);
-    const double kn = law_.normal_stiffness(m_eff);
-    out.elastic += 0.5 * kn * overlap * overlap + 0.5 * ks_ratio * kn * norm2(res.history);
-    out.max_overlap = std::max(out.max_overlap, overlap / reach);
-    ++out.contacts;
-    if (observer_)
-      observer_->on_contact({false, i, j, nrm, overlap, vel, m_eff, res.normal_force, res.force,
-                             res.tangential_force});
-  }
-
-  const auto t_walls = timing_ ? Clock::now() : Clock::time_point{};
-  if (timing_) out.pair_seconds = std::chrono::duration<double>(t_walls - t_pairs).count();
-  const bool wall_fault = law_.parameters().faults.wall_velocity_ignored;
-  for (std::size_t k = w0; k < w1; ++k) {
-    auto& c = wall_candidates_[k];
-    const auto t = touch(walls_[c.wall], p_.position(c.i), p_.radius[c.i]);
-    if (!t) {
-      if (track_energy_ && norm2(c.history) > 0.0)
-        out.ledger.spring_lost += 0.5 * law_.tangential_stiffness(p_.mass[c.i]) * norm2(c.history);
-      c.history = {};
-      continue;
-    }
-    const std::uint32_t i = c.i;
-    const double ai = p_.radius[i] - 0.5 * t->overlap;
-    const Vec3 wall_v = wall_fault ? Vec3{} : t->wall_velocity;
-    const Vec3 vel = p_.velocity(i) + cross(p_.spin(i), -ai * t->normal) - wall_v;
-    const double m_eff = p_.mass[i];
-    const auto res = law_.evaluate({t->normal, t->overlap, vel, m_eff, t->friction}, c.history, s_.dt);
-    if (track_energy_) {
-      account(out.ledger, m_eff, t->normal, vel, c.history, res);
-      out.ledger.wall_work += dot(res.force, t->wall_velocity) * s_.dt;
-    }
-    c.history = res.history;
-    add_force(i, res.force, -ai * cross(t->normal, res.tangential_force));
-    const double kn = law_.normal_stiffness(m_eff);
-    out.elastic += 0.5 * kn * t->overlap * t->overlap + 0.5 * ks_ratio * kn * norm2(res.history);
-    out.max_overlap = std::max(out.max_overlap, t->overlap / (2.0 * p_.radius[i]));
-    ++out.contacts;
-    if (observer_)
-      observer_->on_contact({true, i, c.wall, t->normal, t->overlap, vel, m_eff, res.normal_force,
-                             res.force, res.tangential_force});
-  }
-  if (timing_) out.wall_seconds = seconds_since(t_walls);
-}
-
-void Simulation::compute_forces() {
-  const auto t_forces = timing_ ? Clock::now() : Clock::time_point{};
-  const std::size_t n = p_.size();
-  for (auto* a : {&p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz}) std::fill(a->begin(), a->end(), 0.0);
-  lanes_.resize(kLanes);
-  for (int l = 1; l < kLanes; ++l) lanes_[l].force.assign(6 * n, 0.0);
-  for (auto& l : lanes_) {
-    l.ledger = {};
-    l.elastic = l.max_overlap = 0.0;
-    l.contacts = 0;
-  }
-  // An observer is not thread-safe: run the lanes one after the other (same sums).
-  const int threads = observer_ ? 1 : std::max(1, s_.threads);
-#pragma omp parallel for num_threads(threads) schedule(static, 1)
-  for (int l = 0; l < kLanes; ++l) force_lane(l, lanes_[static_cast<std::size_t>(l)]);
-  double* F[6] = {p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
-  for (int l = 1; l < kLanes; ++l) {
-    const double* B = lanes_[static_cast<std::size_t>(l)].force.data();
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 6; ++c) F[c][i] += B[static_cast<std::size_t>(c) * n + i];
-  }
-  elastic_ = max_overlap_ = 0.0;
-  contacts_ = 0;
-  for (const auto& l : lanes_) {
-    elastic_ += l.elastic;
-    max_overlap_ = std::max(max_overlap_, l.max_overlap);
-    contacts_ += l.contacts;
-    ledger_.wall_work += l.ledger.wall_work;
-    ledger_.dashpot += l.ledger.dashpot;
-    ledger_.friction += l.ledger.friction;
-    ledger_.spring_lost += l.ledger.spring_lost;
-  }
-  if (timing_) {
-    // The loop's wall time, shared between pairs and walls by the lanes' own measures.
-    const double total = seconds_since(t_forces);
-    double ps = 0.0, ws = 0.0;
-    for (const auto& l : lanes_) {
-      ps += l.pair_seconds;
-      ws += l.wall_seconds;
-    }
-    const double wall_share = ps + ws > 0.0 ? ws / (ps + ws) : 0.0;
-    timers_.walls += total * wall_share;
-    timers_.forces += total * (1.0 - wall_share);
-  }
 }
 
 void Simulation::kick(double h) {
@@ -343,6 +184,7 @@ void Simulation::set_contact(const ContactParameters& contact, double dt) {
                                 fmt(law.stable_time_step()) + " s of the new contact law");
   law_ = law;
   s_.dt = dt;
+  refresh_pair_constants();
   compute_forces();
 }
 
@@ -488,6 +330,7 @@ void Simulation::load(std::istream& in) {
   get(in, contacts_);
   get(in, magic);
   if (magic != kMagic) throw std::runtime_error("checkpoint is corrupt (bad end marker)");
+  refresh_pair_constants();
 }
 
 }  // namespace dem

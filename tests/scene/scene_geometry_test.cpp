@@ -155,3 +155,18 @@ TEST(SettledTest, ConstantWithNoiseIsSettledARampIsNot) {
   EXPECT_NEAR(a.i_inf, -0.2, 3 * a.i_inf_error + 1e-3);
   EXPECT_FALSE(b.settled);  // I rose by 0.1 over the window, fluctuation 0.01 + 0.1/√12
 }
+
+TEST(SettledTest, ATurningPointIsNotSettled) {
+  // I dips to −0.1 mid-window and recovers (the SLS → LSL reversal): the window's ends agree,
+  // so only the thirds criterion can refuse it.
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<double> t, dip;
+  for (int k = 0; k < 2000; ++k) {
+    t.push_back(0.05 * k);
+    dip.push_back(-0.1 * std::exp(-std::pow((t.back() - 75.0) / 10.0, 2)) + noise(rng));
+  }
+  const auto d = dem::settled_test(t, dip, 50.0);
+  EXPECT_LT(std::fabs(d.change), 2.0 * d.fluctuation);  // the old test alone would say settled
+  EXPECT_FALSE(d.settled);
+}

@@ -27,16 +27,19 @@ struct RunOptions {
   bool pictures = true;
   bool progress = true;        // progress line on stderr
   double stop_after_wall_seconds = 0;  // > 0: stop (as if killed) after this much wall time
+  bool until_settled = false;  // end the run (complete) as soon as the settled test passes
 };
 
 // Settled test (docs/tumbler-scene.md): over the last window W = min(50 s, duration/2), the run
 // is settled when the change of I (mean of the last 5 % of W minus mean of the first 5 %) is
-// below twice the fluctuation (standard deviation of I over W). I_inf is the mean over W, its
-// error the standard error of 5 block means.
+// below twice the fluctuation (standard deviation of I over W) and the means of W's three thirds
+// agree to within one fluctuation (so a turning point of I is not taken for a plateau). I_inf is
+// the mean over W, its error the standard error of 5 block means.
 struct SettledTest {
-  double window = 0, change = 0, fluctuation = 0, i_inf = 0, i_inf_error = 0;
+  double window = 0, change = 0, fluctuation = 0, thirds_spread = 0, i_inf = 0, i_inf_error = 0;
   bool settled = false;
 };
+constexpr double kSettledWindow = 50.0;  // W for runs of 100 s and more [s]
 SettledTest settled_test(const std::vector<double>& t, const std::vector<double>& index,
                          double window_seconds);
 

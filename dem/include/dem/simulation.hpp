@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <memory>
 #include <vector>
 
 #include "dem/cell_list.hpp"
@@ -15,6 +16,8 @@
 #include "dem/walls.hpp"
 
 namespace dem {
+
+struct ContactBlock;
 
 // What one contact evaluation saw; handed to an observer (verification, diagnostics).
 struct ContactSample {
@@ -128,14 +131,25 @@ class Simulation {
   // number of threads.
   static constexpr int kLanes = 2;
   struct Lane {
-    std::vector<double> force;  // 6 N: fx, fy, fz, tx, ty, tz (unused by lane 0)
+    std::vector<double> force;  // 6 N, particle-major: fx, fy, fz, tx, ty, tz of i at 6 i
     EnergyLedger ledger;
     double elastic = 0.0, max_overlap = 0.0;
     std::size_t contacts = 0;
     double pair_seconds = 0.0, wall_seconds = 0.0;  // this call's, when timing is on
+    std::shared_ptr<ContactBlock> block;             // the pair loop's scratch
   };
   std::vector<Lane> lanes_;
+  template <TangentialModel Model, bool Plain, bool Energy, bool Observe>
   void force_lane(int lane, Lane& out);
+  template <TangentialModel Model, bool Plain>
+  void dispatch(int lane, Lane& out);
+  // Per pair, constant between rebuilds: worked out once beside the pair list.
+  struct PairConstants {
+    double m_eff = 0.0, mu = 0.0;
+    int fixed_side = 0;  // 0: two free particles; 1: i is a wall particle; 2: j is
+  };
+  std::vector<PairConstants> pair_constants_;
+  void refresh_pair_constants();
   void account(EnergyLedger& ledger, double m_eff, const Vec3& n, const Vec3& vel,
                const Vec3& old_history, const ContactLaw::Output& out) const;
 

@@ -1,0 +1,295 @@
+// The force loop of Simulation: pair and wall contacts, split into fixed lanes.
+//
+// The arithmetic per contact is the one of ContactLaw::evaluate and is done in a canonical order
+// (pairs sorted, lanes summed in lane order), so results do not depend on the thread count. What
+// is constant between rebuilds (reduced mass, friction, which side is a wall particle) is worked
+// out once per rebuild, beside the pair list; the loop itself reads everything through local
+// pointers so the compiler keeps them in registers (docs/performance.md).
+#include "dem/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+namespace dem {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+void Simulation::refresh_pair_constants() {
+  const bool mass_fault = law_.parameters().faults.mass_not_reduced;
+  pair_constants_.resize(pairs_.size());
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const auto [i, j] = pairs_[k];
+    PairConstants& c = pair_constants_[k];
+    c.m_eff = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
+    if (mass_fault) c.m_eff = p_.fixed(i) ? p_.mass[j] : p_.mass[i];
+    c.fixed_side = p_.fixed(i) ? 1 : p_.fixed(j) ? 2 : 0;
+    c.mu = c.fixed_side ? s_.friction_fixed : s_.friction;
+  }
+}
+
+void Simulation::account(EnergyLedger& ledger, double m_eff, const Vec3& n, const Vec3& vel,
+                         const Vec3& old_history, const ContactLaw::Output& out) const {
+  const double vn = dot(vel, n);
+  ledger.dashpot += 2.0 * law_.gamma() * m_eff * vn * vn * s_.dt;
+  // Tangential: what the force takes from the bodies minus what the spring stores; positive
+  // when it slides (Coulomb slip), O(Δt²) while it sticks.
+  const double ks = law_.tangential_stiffness(m_eff);
+  ledger.friction += -dot(out.tangential_force, vel - vn * n) * s_.dt -
+                     0.5 * ks * (norm2(out.history) - norm2(old_history));
+}
+
+// One block of pair contacts, as structure of arrays over the contacts of the block: phase B fills
+// it in SIMD lanes, phase C adds it up in pair order.
+struct ContactBlock {
+  static constexpr std::size_t kSize = 256;
+  alignas(64) std::uint32_t pair[kSize];  // index into the pair list
+  alignas(64) std::int32_t i[kSize], j[kSize];
+  alignas(64) double fx[kSize], fy[kSize], fz[kSize];     // on i (on j: the opposite)
+  alignas(64) double tix[kSize], tiy[kSize], tiz[kSize];  // torque on i
+  alignas(64) double tjx[kSize], tjy[kSize], tjz[kSize];  // torque on j
+  alignas(64) double hx[kSize], hy[kSize], hz[kSize];     // the new ζ
+  alignas(64) double elastic[kSize], overlap_rel[kSize];
+  alignas(64) double dashpot[kSize], friction[kSize], wall_work[kSize];  // energy tracking
+  // What an observer is shown (verification only).
+  alignas(64) double nx[kSize], ny[kSize], nz[kSize], overlap[kSize], velx[kSize], vely[kSize],
+      velz[kSize], fn[kSize], ftx[kSize], fty[kSize], ftz[kSize];
+};
+
+template <TangentialModel Model, bool Plain, bool Energy, bool Observe>
+void Simulation::force_lane(int lane, Lane& out) {
+  // Each lane accumulates into its own particle-major buffer (6 doubles a particle: one cache
+  // line to update per contact side); the shares of pairs and wall contacts are fixed, so the
+  // sums do not depend on how many threads run the lanes.
+  double* __restrict F = out.force.data();
+  const double* __restrict x = p_.x.data();
+  const double* __restrict y = p_.y.data();
+  const double* __restrict z = p_.z.data();
+  const double* __restrict vx = p_.vx.data();
+  const double* __restrict vy = p_.vy.data();
+  const double* __restrict vz = p_.vz.data();
+  const double* __restrict wx = p_.wx.data();
+  const double* __restrict wy = p_.wy.data();
+  const double* __restrict wz = p_.wz.data();
+  const double* __restrict rad = p_.radius.data();
+  const Pair* __restrict pairs = pairs_.data();
+  const PairConstants* __restrict pc = pair_constants_.data();
+  // ζ of pair k at H[3k .. 3k+2] (Vec3 is three packed doubles).
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
+  double* __restrict H = pair_history_.empty() ? nullptr : &pair_history_[0].x;
+  const ContactLaw law = law_;
+  const KernelConstants kc(law.parameters(), law.omega0_squared(), law.gamma());
+  const double dt = s_.dt, ks_ratio = law.parameters().stiffness_ratio;
+  const double w0sq = law.omega0_squared(), gamma = law.gamma();
+  auto add_force = [F](std::uint32_t i, const Vec3& f, const Vec3& t) {
+    double* a = F + 6 * static_cast<std::size_t>(i);
+    a[0] += f.x; a[1] += f.y; a[2] += f.z;
+    a[3] += t.x; a[4] += t.y; a[5] += t.z;
+  };
+  const std::size_t np = pairs_.size(), nw = wall_candidates_.size();
+  const std::size_t p0 = np * lane / kLanes, p1 = np * (lane + 1) / kLanes;
+  const std::size_t w0 = nw * lane / kLanes, w1 = nw * (lane + 1) / kLanes;
+  const auto t_pairs = timing_ ? Clock::now() : Clock::time_point{};
+  double elastic = 0.0, max_overlap = 0.0;
+  std::size_t contacts = 0;
+  if (!out.block) out.block = std::make_shared<ContactBlock>();
+  ContactBlock& B = *out.block;
+
+  for (std::size_t b0 = p0; b0 < p1; b0 += ContactBlock::kSize) {
+    const std::size_t b1 = std::min(p1, b0 + ContactBlock::kSize);
+    // A: which pairs touch. A pair that has just opened forgets its history (and its spring
+    // energy); the test is one rarely taken branch, so touching and not touching pairs mix freely.
+    std::size_t n = 0;
+    for (std::size_t k = b0; k < b1; ++k) {
+      const auto [i, j] = pairs[k];
+      const Vec3 d{x[i] - x[j], y[i] - y[j], z[i] - z[j]};
+      const double reach = rad[i] + rad[j];
+      const bool apart = norm2(d) >= reach * reach;
+      B.pair[n] = static_cast<std::uint32_t>(k);
+      B.i[n] = static_cast<std::int32_t>(i);
+      B.j[n] = static_cast<std::int32_t>(j);
+      n += apart ? 0 : 1;
+      double* h = H + 3 * k;
+      if (apart & ((h[0] != 0.0) | (h[1] != 0.0) | (h[2] != 0.0))) {
+        if (Energy) out.ledger.spring_lost += 0.5 * law.tangential_stiffness(pc[k].m_eff) * norm2(Vec3{h[0], h[1], h[2]});
+        h[0] = h[1] = h[2] = 0.0;
+      }
+    }
+    // B: the contact law for the touching pairs, several at once (same arithmetic as
+    // ContactLaw::evaluate, component by component).
+#pragma GCC ivdep
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::uint32_t k = B.pair[c];
+      const std::int32_t i = B.i[c], j = B.j[c];
+      const Vec3 d{x[i] - x[j], y[i] - y[j], z[i] - z[j]};
+      const double reach = rad[i] + rad[j];
+      const double dist = std::sqrt(norm2(d));
+      const Vec3 nrm = d / dist;
+      const double overlap = reach - dist;
+      const double ai = rad[i] - 0.5 * overlap, aj = rad[j] - 0.5 * overlap;
+      const Vec3 vi{vx[i], vy[i], vz[i]}, wi{wx[i], wy[i], wz[i]};
+      const Vec3 vj{vx[j], vy[j], vz[j]}, wj{wx[j], wy[j], wz[j]};
+      const Vec3 vel = (vi + cross(wi, -ai * nrm)) - (vj + cross(wj, aj * nrm));
+      const double m_eff = pc[k].m_eff;
+      const Vec3 old{H[3 * k], H[3 * k + 1], H[3 * k + 2]};
+      const ContactKernelOut r = contact_kernel<Model, Plain>(kc, nrm.x, nrm.y, nrm.z, overlap, vel.x, vel.y,
+                                                              vel.z, m_eff, pc[k].mu, old.x, old.y, old.z, dt);
+      B.hx[c] = r.hx; B.hy[c] = r.hy; B.hz[c] = r.hz;  // stored in C (AVX2 has no scatter)
+      const Vec3 force{r.fx, r.fy, r.fz}, ft{r.tfx, r.tfy, r.tfz}, zeta{r.hx, r.hy, r.hz};
+      const Vec3 arm_t = cross(nrm, ft);
+      const Vec3 ti = -ai * arm_t, tj = -aj * arm_t;
+      B.fx[c] = force.x; B.fy[c] = force.y; B.fz[c] = force.z;
+      B.tix[c] = ti.x; B.tiy[c] = ti.y; B.tiz[c] = ti.z;
+      B.tjx[c] = tj.x; B.tjy[c] = tj.y; B.tjz[c] = tj.z;
+      const double kn = m_eff * w0sq;
+      B.elastic[c] = 0.5 * kn * overlap * overlap + 0.5 * ks_ratio * kn * norm2(zeta);
+      B.overlap_rel[c] = overlap / reach;
+      if constexpr (Energy) {
+        // As account(): dashpot 2γ m v_n² dt; friction −F_t·V_t dt − Δ(½ k_s |ζ|²).
+        const double vn = dot(vel, nrm);
+        B.dashpot[c] = 2.0 * gamma * m_eff * vn * vn * dt;
+        const double ks = ks_ratio * m_eff * w0sq;
+        B.friction[c] = -dot(ft, vel - vn * nrm) * dt - 0.5 * ks * (norm2(zeta) - norm2(old));
+        // A wall particle's contact point moves with the rigid wall: ω × r_c.
+        const bool i_fixed = pc[k].fixed_side == 1;
+        const double a = i_fixed ? ai : aj;
+        const Vec3 vf = select(i_fixed, vi, vj), wf = select(i_fixed, wi, wj);
+        const Vec3 vwall = vf + cross(wf, (i_fixed ? -a : a) * nrm);
+        const Vec3 force_on_free = select(i_fixed, -force, force);
+        B.wall_work[c] = dot(force_on_free, vwall) * dt;
+      }
+      if constexpr (Observe) {
+        B.nx[c] = nrm.x; B.ny[c] = nrm.y; B.nz[c] = nrm.z; B.overlap[c] = overlap;
+        B.velx[c] = vel.x; B.vely[c] = vel.y; B.velz[c] = vel.z; B.fn[c] = r.fn;
+        B.ftx[c] = ft.x; B.fty[c] = ft.y; B.ftz[c] = ft.z;
+      }
+    }
+    // C: the sums, in pair order.
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::uint32_t k = B.pair[c];
+      const auto [i, j] = pairs[k];
+      H[3 * k] = B.hx[c]; H[3 * k + 1] = B.hy[c]; H[3 * k + 2] = B.hz[c];
+      const Vec3 f{B.fx[c], B.fy[c], B.fz[c]};
+      add_force(i, f, {B.tix[c], B.tiy[c], B.tiz[c]});
+      add_force(j, -f, {B.tjx[c], B.tjy[c], B.tjz[c]});
+      elastic += B.elastic[c];
+      max_overlap = std::max(max_overlap, B.overlap_rel[c]);
+      if constexpr (Energy) {
+        out.ledger.dashpot += B.dashpot[c];
+        out.ledger.friction += B.friction[c];
+        if (pc[k].fixed_side) out.ledger.wall_work += B.wall_work[c];
+      }
+      if constexpr (Observe)
+        observer_->on_contact({false, i, j, {B.nx[c], B.ny[c], B.nz[c]}, B.overlap[c],
+                               {B.velx[c], B.vely[c], B.velz[c]}, pc[k].m_eff, B.fn[c], f,
+                               {B.ftx[c], B.fty[c], B.ftz[c]}});
+    }
+    contacts += n;
+  }
+
+  const auto t_walls = timing_ ? Clock::now() : Clock::time_point{};
+  if (timing_) out.pair_seconds = std::chrono::duration<double>(t_walls - t_pairs).count();
+  const bool wall_fault = law.parameters().faults.wall_velocity_ignored;
+  for (std::size_t k = w0; k < w1; ++k) {
+    auto& c = wall_candidates_[k];
+    const std::uint32_t i = c.i;
+    const auto t = touch(walls_[c.wall], Vec3{x[i], y[i], z[i]}, rad[i]);
+    if (!t) {
+      if (Energy && norm2(c.history) > 0.0)
+        out.ledger.spring_lost += 0.5 * law.tangential_stiffness(p_.mass[i]) * norm2(c.history);
+      c.history = {};
+      continue;
+    }
+    const double ai = rad[i] - 0.5 * t->overlap;
+    const Vec3 wall_v = wall_fault ? Vec3{} : t->wall_velocity;
+    const Vec3 vel = Vec3{vx[i], vy[i], vz[i]} + cross(Vec3{wx[i], wy[i], wz[i]}, -ai * t->normal) - wall_v;
+    const double m_eff = p_.mass[i];
+    const auto res = law.evaluate({t->normal, t->overlap, vel, m_eff, t->friction}, c.history, dt);
+    if constexpr (Energy) {
+      account(out.ledger, m_eff, t->normal, vel, c.history, res);
+      out.ledger.wall_work += dot(res.force, t->wall_velocity) * dt;
+    }
+    c.history = res.history;
+    add_force(i, res.force, -ai * cross(t->normal, res.tangential_force));
+    const double kn = m_eff * w0sq;
+    elastic += 0.5 * kn * t->overlap * t->overlap + 0.5 * ks_ratio * kn * norm2(res.history);
+    max_overlap = std::max(max_overlap, t->overlap / (2.0 * rad[i]));
+    ++contacts;
+    if constexpr (Observe)
+      observer_->on_contact({true, i, c.wall, t->normal, t->overlap, vel, m_eff, res.normal_force,
+                             res.force, res.tangential_force});
+  }
+  out.elastic = elastic;
+  out.max_overlap = max_overlap;
+  out.contacts = contacts;
+  if (timing_) out.wall_seconds = seconds_since(t_walls);
+}
+
+template <TangentialModel Model, bool Plain>
+void Simulation::dispatch(int l, Lane& lane) {
+  if (observer_) track_energy_ ? force_lane<Model, Plain, true, true>(l, lane) : force_lane<Model, Plain, false, true>(l, lane);
+  else track_energy_ ? force_lane<Model, Plain, true, false>(l, lane) : force_lane<Model, Plain, false, false>(l, lane);
+}
+
+void Simulation::compute_forces() {
+  const auto t_forces = timing_ ? Clock::now() : Clock::time_point{};
+  const std::size_t n = p_.size();
+  lanes_.resize(kLanes);
+  for (auto& l : lanes_) {
+    l.force.assign(6 * n, 0.0);
+    l.ledger = {};
+    l.elastic = l.max_overlap = 0.0;
+    l.contacts = 0;
+  }
+  // An observer is not thread-safe: run the lanes one after the other (same sums).
+  const int threads = observer_ ? 1 : std::max(1, s_.threads);
+  auto run_lane = [&](int l) {
+    Lane& lane = lanes_[static_cast<std::size_t>(l)];
+    const bool plain = KernelConstants(law_.parameters(), 0.0, 0.0).plain();
+    if (law_.parameters().tangential == TangentialModel::cundall_strack)
+      plain ? dispatch<TangentialModel::cundall_strack, true>(l, lane) : dispatch<TangentialModel::cundall_strack, false>(l, lane);
+    else
+      plain ? dispatch<TangentialModel::literal_sign, true>(l, lane) : dispatch<TangentialModel::literal_sign, false>(l, lane);
+  };
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int l = 0; l < kLanes; ++l) run_lane(l);
+  // Lane 0's sums plus lane 1's, in that order, into the particle arrays.
+  static_assert(kLanes == 2);
+  const double* __restrict B0 = lanes_[0].force.data();
+  const double* __restrict B1 = lanes_[1].force.data();
+  double* F[6] = {p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 6; ++c) F[c][i] = B0[6 * i + c] + B1[6 * i + c];
+  elastic_ = max_overlap_ = 0.0;
+  contacts_ = 0;
+  for (const auto& l : lanes_) {
+    elastic_ += l.elastic;
+    max_overlap_ = std::max(max_overlap_, l.max_overlap);
+    contacts_ += l.contacts;
+    ledger_.wall_work += l.ledger.wall_work;
+    ledger_.dashpot += l.ledger.dashpot;
+    ledger_.friction += l.ledger.friction;
+    ledger_.spring_lost += l.ledger.spring_lost;
+  }
+  if (timing_) {
+    // The loop's wall time, shared between pairs and walls by the lanes' own measures.
+    const double total = seconds_since(t_forces);
+    double ps = 0.0, ws = 0.0;
+    for (const auto& l : lanes_) {
+      ps += l.pair_seconds;
+      ws += l.wall_seconds;
+    }
+    const double wall_share = ps + ws > 0.0 ? ws / (ps + ws) : 0.0;
+    timers_.walls += total * wall_share;
+    timers_.forces += total * (1.0 - wall_share);
+  }
+}
+
+}  // namespace dem

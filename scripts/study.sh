@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The long results study (docs/results.md): runs every case in cases/study/ until the settled
+# test passes or its duration, round robin in chunks of wall time so all scenes advance
+# together, each chunk resuming from the last one's checkpoint. Safe to kill at any moment and
+# to start again (in the next session): a finished case is skipped, an unfinished one resumes.
+#   scripts/study.sh [CHUNK_SECONDS]        (default 1200)
+# Outputs in out/study/; summaries for the repo: scripts/study-summary.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+chunk=${1:-1200}
+mkdir -p out/study
+# A private copy of the binary: a rebuild in the work tree never swaps it under a running study.
+cp build/release/app/tumbler out/study/tumbler
+while :; do
+  pending=0
+  for case in cases/study/*.toml; do
+    name=$(basename "$case" .toml)
+    out=out/study/$name.h5
+    [[ -f $out || -f out/study/$name.failed ]] && continue   # complete, or failed (see its log)
+    pending=1
+    resume=(--force)   # no checkpoint yet: start again (replaces a stray .partial)
+    [[ -f $out.ckpt ]] && resume=(--resume)
+    echo "== $(date -u +%FT%TZ) $name ${resume[*]}"
+    nice -n 19 out/study/tumbler run "$case" --out "$out" "${resume[@]}" --until-settled \
+      --stop-after "$chunk" --quiet >>"out/study/$name.log" 2>&1 ||
+      { echo "   $name failed: see out/study/$name.log"; touch "out/study/$name.failed"; }
+  done
+  [[ $pending == 0 ]] && break
+done
+echo "study complete"
