@@ -7,6 +7,7 @@
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 
 #include "dem/binary_io.hpp"
 #include "dem/filling.hpp"
@@ -45,13 +46,21 @@ void PassTracker::observe(double t, const Particles& p, double omega) {
       const double w = (x_max_ - x_min_) / bins_;
       const int b = static_cast<int>(std::floor((entry_x_[i] - x_min_) / w));
       if (b >= 0 && b < bins_) {
-        auto& a = acc_[p.species[i] == kLarge ? 1 : 0][static_cast<std::size_t>(b)];
-        const double dx = r.x - entry_x_[i];
-        a.n += 1;
-        a.sum += dx;
-        a.sum2 += dx * dx;
-        a.period += t - entry_t_[i];
+        const int sp = p.species[i] == kLarge ? 1 : 0;
+        const double dx = r.x - entry_x_[i], period = t - entry_t_[i];
+        const auto add = [&](Acc& a) {
+          a.n += 1;
+          a.sum += dx;
+          a.sum2 += dx * dx;
+          a.period += period;
+        };
+        add(acc_[sp][static_cast<std::size_t>(b)]);
         ++passes_;
+        for (std::size_t wi = 0; wi < windows_.size(); ++wi)
+          if (entry_t_[i] >= windows_[wi].from && entry_t_[i] < windows_[wi].to) {
+            add(win_[wi].acc[sp][static_cast<std::size_t>(b)]);
+            ++win_[wi].passes;
+          }
       }
     }
     entry_x_[i] = r.x;
@@ -65,16 +74,40 @@ std::size_t PassTracker::in_layer() const {
   return n;
 }
 
+std::vector<EntryWindow> standard_windows(double rpm) {
+  if (!(rpm > 0)) throw std::invalid_argument("standard_windows: rpm must be > 0");
+  return {{"drift_early", kEarlyWindowFrom, kEarlyWindowTo},
+          {"drift_late", kLateWindowTurns * 60.0 / rpm, INFINITY}};
+}
+
+std::size_t PassTracker::add_window(const EntryWindow& w) {
+  if (!(w.to > w.from)) throw std::invalid_argument("PassTracker: window " + w.name + " needs to > from");
+  windows_.push_back(w);
+  WindowAcc a;
+  for (auto& v : a.acc) v.assign(static_cast<std::size_t>(bins_), {});
+  win_.push_back(std::move(a));
+  return windows_.size() - 1;
+}
+
 DriftColumns PassTracker::table(std::size_t min_count) const {
+  return columns(acc_, x_min_, x_max_, bins_, min_count);
+}
+
+DriftColumns PassTracker::window_table(std::size_t w, std::size_t min_count) const {
+  return columns(win_.at(w).acc, x_min_, x_max_, bins_, min_count);
+}
+
+DriftColumns PassTracker::columns(const std::vector<Acc> (&acc)[2], double x_min, double x_max,
+                                  int bins, std::size_t min_count) {
   DriftColumns d;
-  const double w = (x_max_ - x_min_) / bins_, m = static_cast<double>(min_count);
-  for (int b = 0; b < bins_; ++b) {
-    const auto& s = acc_[0][static_cast<std::size_t>(b)];
-    const auto& l = acc_[1][static_cast<std::size_t>(b)];
+  const double w = (x_max - x_min) / bins, m = static_cast<double>(min_count);
+  for (int b = 0; b < bins; ++b) {
+    const auto& s = acc[0][static_cast<std::size_t>(b)];
+    const auto& l = acc[1][static_cast<std::size_t>(b)];
     if (s.n < std::max(2.0, m) || l.n < std::max(2.0, m)) continue;
     auto mean = [](const Acc& a) { return a.sum / a.n; };
     auto var = [&](const Acc& a) { return std::max(0.0, (a.sum2 - a.sum * a.sum / a.n) / (a.n - 1)); };
-    d.x_m.push_back(x_min_ + (b + 0.5) * w);
+    d.x_m.push_back(x_min + (b + 0.5) * w);
     d.mean_dx_small_m.push_back(mean(s));
     d.mean_dx_large_m.push_back(mean(l));
     d.var_dx_small_m2.push_back(var(s));
@@ -95,6 +128,8 @@ using binary::get_vec;
 using binary::put;
 using binary::put_vec;
 
+constexpr std::uint64_t kWindowsTag = 0x31574e4957545244ULL;  // "DRTWINW1"
+
 void PassTracker::save(std::ostream& o) const {
   put_vec(o, flowing_);
   put_vec(o, entry_x_);
@@ -103,6 +138,17 @@ void PassTracker::save(std::ostream& o) const {
   put_vec(o, acc_[1]);
   put(o, passes_);
   put(o, primed_);
+  // The windows: an optional section, so checkpoints from before it still load.
+  put(o, kWindowsTag);
+  put(o, static_cast<std::uint64_t>(windows_.size()));
+  for (std::size_t w = 0; w < windows_.size(); ++w) {
+    put(o, windows_[w].from);
+    put(o, windows_[w].to);
+    put_vec(o, win_[w].acc[0]);
+    put_vec(o, win_[w].acc[1]);
+    put(o, win_[w].passes);
+  }
+  put(o, windows_recorded_);
 }
 
 void PassTracker::load(std::istream& in) {
@@ -115,6 +161,28 @@ void PassTracker::load(std::istream& in) {
   get(in, primed_);
   if (acc_[0].size() != static_cast<std::size_t>(bins_))
     throw std::runtime_error("checkpoint: drift tracker does not match the case");
+  if (!binary::take_tag(in, kWindowsTag)) {
+    windows_recorded_ = false;  // written before windows existed
+    return;
+  }
+  std::uint64_t n = 0;
+  get(in, n);
+  if (n != windows_.size())
+    throw std::runtime_error("checkpoint: drift windows (" + std::to_string(n) +
+                             ") do not match the run's (" + std::to_string(windows_.size()) + ")");
+  for (std::size_t w = 0; w < windows_.size(); ++w) {
+    double from = 0, to = 0;
+    get(in, from);
+    get(in, to);
+    if (from != windows_[w].from || to != windows_[w].to)
+      throw std::runtime_error("checkpoint: drift window " + windows_[w].name + " differs from the run's");
+    get_vec(in, win_[w].acc[0]);
+    get_vec(in, win_[w].acc[1]);
+    get(in, win_[w].passes);
+    if (win_[w].acc[0].size() != static_cast<std::size_t>(bins_) || win_[w].acc[1].size() != static_cast<std::size_t>(bins_))
+      throw std::runtime_error("checkpoint: drift window " + windows_[w].name + " does not match the case");
+  }
+  get(in, windows_recorded_);
 }
 
 void write_drift_csv(const std::string& path, const DriftColumns& d) {

@@ -41,4 +41,17 @@ void get_vec(std::istream& in, std::vector<T>& v) {
   if (!in) throw std::runtime_error("checkpoint is truncated");
 }
 
+// Optional checkpoint sections: a section starts with its 8-byte tag. take_tag() reads the next
+// 8 bytes and returns true if they are `tag`; otherwise it puts the stream back where it was (an
+// older checkpoint without the section) and returns false.
+inline bool take_tag(std::istream& in, std::uint64_t tag) {
+  const auto at = in.tellg();
+  std::uint64_t v = 0;
+  in.read(reinterpret_cast<char*>(&v), sizeof v);
+  if (in && v == tag) return true;
+  in.clear();
+  in.seekg(at);
+  return false;
+}
+
 }  // namespace dem::binary

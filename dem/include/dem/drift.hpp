@@ -38,6 +38,18 @@ struct DriftColumns {
       se_dx_small_m, se_dx_large_m;  // standard errors of the means
 };
 
+// A window of pass *entry* times: a pass counts when from <= t_entry < to (it closes later, at the
+// next entry). The run records two (docs/tumbler-scene.md, "Drift windows"): the paper's early
+// window, entries in 2–6 s (before radial segregation), and a late one, entries from three turns
+// on (t >= 3 · 60/rpm), after radial segregation has formed.
+struct EntryWindow {
+  std::string name;  // the run file's group and the CSV suffix, e.g. "drift_early"
+  double from = 0.0, to = 0.0;  // [s]; to = +inf for "until the end of the run"
+};
+inline constexpr double kEarlyWindowFrom = 2.0, kEarlyWindowTo = 6.0;  // [s] (paper Sec. III C)
+inline constexpr double kLateWindowTurns = 3.0;                          // late: t >= 3 turns
+std::vector<EntryWindow> standard_windows(double rpm);
+
 class PassTracker {
  public:
   PassTracker(std::size_t particles, double x_min, double x_max, int bins, PassCriterion c);
@@ -46,6 +58,14 @@ class PassTracker {
   void observe(double t, const Particles& p, double omega);
   DriftColumns table(std::size_t min_count = 5) const;
   std::uint64_t passes() const { return passes_; }
+  // Windows of entry times, each with its own statistics (add them before load()).
+  std::size_t add_window(const EntryWindow& w);
+  const std::vector<EntryWindow>& windows() const { return windows_; }
+  DriftColumns window_table(std::size_t w, std::size_t min_count = 5) const;
+  std::uint64_t window_passes(std::size_t w) const { return win_[w].passes; }
+  // False after loading a checkpoint written before windows existed: their statistics would miss
+  // the passes before the resume, so they are not reported.
+  bool windows_recorded() const { return windows_recorded_; }
   std::size_t in_layer() const;  // particles currently in the flowing layer
   // Exact state for the run's checkpoints.
   void save(std::ostream& out) const;
@@ -58,6 +78,15 @@ class PassTracker {
   std::vector<std::uint8_t> flowing_;
   std::vector<double> entry_x_, entry_t_;  // NaN until the first entry
   std::vector<Acc> acc_[2];                // per species, per bin
+  struct WindowAcc {
+    std::vector<Acc> acc[2];
+    std::uint64_t passes = 0;
+  };
+  std::vector<EntryWindow> windows_;
+  std::vector<WindowAcc> win_;
+  bool windows_recorded_ = true;
+  static DriftColumns columns(const std::vector<Acc> (&acc)[2], double x_min, double x_max,
+                              int bins, std::size_t min_count);
   double x_min_, x_max_;
   int bins_;
   PassCriterion c_;
