@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -121,6 +122,65 @@ void plot(const std::string& path, const std::string& title, const std::string& 
 }
 
 }  // namespace
+
+void plot_paths_png(const std::string& path, const std::string& title, const std::string& xlabel,
+                    const std::string& ylabel, const std::vector<PlotPath>& paths,
+                    const std::vector<PlotMarker>& markers, bool equal_axes, bool log_x) {
+  std::size_t drawn = 0;
+  for (const auto& q : paths) {
+    if (q.a.size() != q.b.size())
+      throw std::invalid_argument("cannot draw " + path + ": path '" + q.label + "' has " +
+                                  std::to_string(q.a.size()) + " a and " +
+                                  std::to_string(q.b.size()) + " b values");
+    drawn += q.a.empty() ? 0 : 1;
+  }
+  if (drawn == 0 && markers.empty()) throw std::invalid_argument("cannot draw " + path + ": nothing to draw");
+  TempFiles tmp{{path + ".dat.tmp", path + ".gp.tmp", path + ".log.tmp", path + ".tmp"}};
+  const std::string &data = tmp.paths[0], &script = tmp.paths[1], &log = tmp.paths[2],
+                    &png = tmp.paths[3];
+  std::vector<std::string> items;
+  {
+    std::ofstream d(data);
+    d.precision(17);
+    int block = 0;
+    for (const auto& q : paths) {
+      if (q.a.empty()) continue;
+      for (std::size_t k = 0; k < q.a.size(); ++k)
+        if (std::isfinite(q.a[k]) && std::isfinite(q.b[k])) d << q.a[k] << ' ' << q.b[k] << '\n';
+        else d << '\n';  // a gap
+      d << "\n\n";
+      std::string it = quoted(data) + " index " + std::to_string(block++) + " using 1:2 with " +
+                       (q.points ? "points pt 7 ps 0.6" : "lines lw 2") +
+                       (q.dashed ? " dt 2" : "") + " lc rgb " + quoted(hex(q.colour)) +
+                       (q.label.empty() ? " notitle" : " title " + quoted(q.label));
+      items.push_back(it);
+    }
+    for (const auto& m : markers) {
+      d << m.a << ' ' << m.b << "\n\n\n";
+      items.push_back(quoted(data) + " index " + std::to_string(block++) + " using 1:2 with points pt " +
+                      (m.cross ? "2 ps 2" : "6 ps 2") + " lw 2 lc rgb " + quoted(hex(m.colour)) + " notitle");
+    }
+    if (!d) throw std::runtime_error("cannot write " + data);
+  }
+  {
+    std::ofstream g(script);
+    g << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+         "  set terminal pngcairo size 900,700 noenhanced font 'Sans,11'\n"
+         "} else {\n  set terminal png size 900,700 noenhanced\n}\n"
+      << "set output " << quoted(png) << "\n"
+      << "set title " << quoted(title) << "\n"
+      << "set xlabel " << quoted(xlabel) << "\nset ylabel " << quoted(ylabel) << "\n"
+      << "set grid\nset key outside right top\n" << (equal_axes ? "set size ratio -1\n" : "")
+      << (log_x ? "set logscale x\n" : "") << "plot ";
+    for (std::size_t k = 0; k < items.size(); ++k) g << (k ? ", " : "") << items[k];
+    g << "\nset output\n";
+    if (!g) throw std::runtime_error("cannot write " + script);
+  }
+  run_gnuplot(script, log, path);
+  std::error_code ec;
+  fs::rename(png, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + png + " to " + path + ": " + ec.message());
+}
 
 void plot_series_png(const std::string& path, const std::string& title, const std::string& xlabel,
                      const std::string& ylabel, const std::vector<double>& t,

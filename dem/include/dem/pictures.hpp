@@ -69,6 +69,25 @@ void plot_profiles_png(const std::string& path, const std::vector<double>& x,
                        const std::vector<double>& c_small, const std::vector<double>& c_large,
                        const std::string& title = "axial concentration profiles");
 
+// Paths (a(s), b(s)) by gnuplot, each with its own points: solid or dashed lines, markers '×'
+// (start) and '○' (end), optionally equal scales on both axes. Averaged trajectories (paper
+// Figs. 9, 10) and the pipeline's comparison plots. An empty label draws without a key entry.
+struct PlotPath {
+  std::string label;
+  std::vector<double> a, b;
+  Rgb colour{0, 0, 0};
+  bool dashed = false, points = false;  // points: draw the samples as small dots, no line
+};
+struct PlotMarker {
+  double a = 0, b = 0;
+  Rgb colour{0, 0, 0};
+  bool cross = true;  // × (start); false: ○ (end of the first pass)
+};
+void plot_paths_png(const std::string& path, const std::string& title, const std::string& xlabel,
+                    const std::string& ylabel, const std::vector<PlotPath>& paths,
+                    const std::vector<PlotMarker>& markers = {}, bool equal_axes = false,
+                    bool log_x = false);
+
 // RGB8 image I/O (row-major, 3 bytes a pixel), also used by the tests to decode what was drawn.
 struct Image {
   int width = 0, height = 0;
