@@ -28,6 +28,10 @@ void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
     std::printf("                     the paper excludes slipping or slumping beds from its results\n");
   std::printf("per-pass drift       %llu passes binned by entry x (/drift, *_drift.csv)\n",
               static_cast<unsigned long long>(s.passes));
+  std::printf("drift windows        %llu passes entered in 2-6 s (/drift_early), %llu after 3 turns (/drift_late)\n",
+              static_cast<unsigned long long>(s.early_passes), static_cast<unsigned long long>(s.late_passes));
+  std::printf("averaged trajectories %llu starts within 1 mm of 4 points 3 mm below the surface, 2-6 s (/trajectories)\n",
+              static_cast<unsigned long long>(s.trajectories));
   std::printf("radial segregation   %s\n", s.radially_segregated ? "yes (large particles at the surface)" : "not yet");
   std::printf("energy budget        max |dE - W + D| / W = %.3g (tolerance 5 dt/tc = %.3g) %s\n",
               s.energy_residual_max, s.energy_tolerance,

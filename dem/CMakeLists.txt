@@ -54,3 +54,6 @@ add_custom_target(dem_provenance
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/provenance.cpp
   COMMENT "Recording build provenance" VERBATIM)
 add_dependencies(dem dem_provenance)
+
+# Averaged trajectories (paper Figs. 9, 10) beside the drift tracker.
+target_sources(dem PRIVATE src/trajectories.cpp src/trajectory_output.cpp)

@@ -20,6 +20,8 @@
 #include "dem/provenance.hpp"
 #include "dem/run_file.hpp"
 #include "dem/scene.hpp"
+#include "dem/trajectories.hpp"
+#include "dem/trajectory_output.hpp"
 
 namespace dem {
 
@@ -109,13 +111,14 @@ RunState load_state(std::istream& in) {
 
 // Writes the checkpoint beside the output, atomically (temporary name, then rename).
 void write_checkpoint(const std::string& path, const Simulation& sim, const RunState& st,
-                      const PassTracker& tracker) {
+                      const PassTracker& tracker, const TrajectoryAverager& traj) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
     save_state(f, st);
     tracker.save(f);
+    traj.save(f);
     sim.save(f);
     if (!f) throw std::runtime_error("writing checkpoint " + tmp + " failed");
   }
@@ -132,6 +135,15 @@ bool state_is_finite(const Particles& p) {
 std::string base_of(const std::string& h5) {
   const fs::path p(h5);
   return (p.parent_path() / p.stem()).string();
+}
+
+// A drift table as run-file columns (/drift, /drift_early, /drift_late).
+Columns drift_columns(const DriftColumns& d) {
+  return {{"x_m", d.x_m}, {"mean_dx_small_m", d.mean_dx_small_m}, {"mean_dx_large_m", d.mean_dx_large_m},
+          {"var_dx_small_m2", d.var_dx_small_m2}, {"var_dx_large_m2", d.var_dx_large_m2},
+          {"pass_period_s", d.pass_period_s}, {"pass_period_small_s", d.pass_period_small_s},
+          {"pass_period_large_s", d.pass_period_large_s}, {"n_small", d.n_small}, {"n_large", d.n_large},
+          {"se_dx_small_m", d.se_dx_small_m}, {"se_dx_large_m", d.se_dx_large_m}};
 }
 
 std::string fmt_time(double s) {
@@ -154,6 +166,15 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   RunState st;
   // Per-pass drift over the whole rotation, in 20 bins of entry x (docs/tumbler-scene.md).
   PassTracker tracker(0, -c.radius, c.radius, 20, PassCriterion::for_tumbler(c.omega(), c.radius));
+  const auto add_windows = [&](PassTracker& t) {
+    for (const auto& w : standard_windows(c.rpm)) t.add_window(w);
+  };
+  add_windows(tracker);
+  // Averaged trajectories (paper Figs. 9, 10), observed with the tracker every k_drift steps.
+  const std::uint64_t k_drift = std::max<std::uint64_t>(1, std::llround(0.005 / c.dt()));
+  const TrajectorySettings traj_settings =
+      TrajectorySettings::for_tumbler(c.radius, c.rpm, static_cast<double>(k_drift) * c.dt());
+  TrajectoryAverager traj(0, traj_settings);
   std::optional<Simulation> sim;
   std::optional<RunFile> file;
   if (o.resume) {
@@ -161,6 +182,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     if (!f) throw std::runtime_error("--resume: no checkpoint " + ckpt + " (the run never reached one; start it again)");
     st = load_state(f);
     tracker.load(f);
+    traj.load(f);
     sim.emplace(Particles{}, c.contact, settings_of(c));  // load() brings the walls back
     sim->load(f);
     const std::string stored = read_attribute_string(o.output + ".partial", "case_toml");
@@ -213,7 +235,9 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     st.ledger0 = sim->energy_ledger();
     tracker = PassTracker(sim->particles().size(), -c.radius, c.radius, 20,
                           PassCriterion::for_tumbler(c.omega(), c.radius));
-    write_checkpoint(ckpt, *sim, st, tracker);
+    add_windows(tracker);
+    traj = TrajectoryAverager(sim->particles().size(), traj_settings);
+    write_checkpoint(ckpt, *sim, st, tracker, traj);
   }
 
   // --- rotation ---------------------------------------------------------------------------
@@ -222,7 +246,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   std::uint64_t total = std::llround(c.duration / c.dt());
   const auto tk = [&](std::uint64_t k) { return static_cast<double>(k) * c.dt(); };
   const std::uint64_t k_series = every(c.series_interval), k_profile = every(c.profile_interval),
-                      k_snap = every(c.snapshot_interval), k_drift = every(0.005);
+                      k_snap = every(c.snapshot_interval);
   const double dl = c.large.diameter, outer = c.radius + (c.wall == WallKind::rough ? c.wall_particle_diameter : 0.0);
   const auto planes = uniform_planes(-c.radius, c.radius, 200);
   std::size_t nfree = 0;
@@ -259,9 +283,18 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   auto last_ckpt = wall0, last_progress = wall0;
   const std::uint64_t start_step = S.steps() - st.rotation_step0;
   bool stopped_early = false;
+  // Steps run in chunks up to the next step at which something is due (a sample, a drift
+  // observation, a profile, a snapshot, the settled check, the end): one parallel region a chunk.
+  const auto next_due = [&](std::uint64_t k) {
+    std::uint64_t next = total;
+    for (const std::uint64_t every_k : {k_series, k_drift, k_profile, k_snap, every(5.0)})
+      next = std::min(next, (k / every_k + 1) * every_k);
+    return next;
+  };
   for (std::uint64_t k = start_step; k < total;) {
-    S.step();
-    ++k;
+    const std::uint64_t next = next_due(k);
+    S.run(next - k);
+    k = next;
     if (k % k_series == 0 || k == total) {
       if (!state_is_finite(S.particles()))
         throw std::runtime_error("non-finite particle state at t = " + std::to_string(tk(k)) +
@@ -270,7 +303,10 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
         throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler at t = " +
                                  std::to_string(tk(k)) + " s; the last good checkpoint is " + ckpt);
     }
-    if (k % k_drift == 0) tracker.observe(tk(k), S.particles(), c.omega());
+    if (k % k_drift == 0) {
+      tracker.observe(tk(k), S.particles(), c.omega());
+      traj.observe(k / k_drift, S.particles(), c.omega());
+    }
     // --until-settled: from two windows on, every 5 s, end the run (complete) once settled.
     if (o.until_settled && k % every(5.0) == 0 && tk(k) >= 2.0 * kSettledWindow &&
         settled_test(st.series.at("time"), st.series.at("segregation_index"), kSettledWindow).settled) {
@@ -295,7 +331,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     if (std::chrono::duration<double>(now - last_ckpt).count() > c.checkpoint_wall_seconds) {
       file->write_series(st.series);
       file->flush();
-      write_checkpoint(ckpt, S, st, tracker);
+      write_checkpoint(ckpt, S, st, tracker, traj);
       last_ckpt = now;
     }
     if (o.stop_after_wall_seconds > 0 &&
@@ -355,7 +391,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   file->write_series(st.series);
   if (stopped_early) {
     file->flush();
-    write_checkpoint(ckpt, S, st, tracker);
+    write_checkpoint(ckpt, S, st, tracker, traj);
     log << "stopped after " << wall_s << " s wall at t = " << sum.simulated << " s; resume with --resume\n";
     return sum;  // RunFile closes as .partial (complete = 0)
   }
@@ -381,6 +417,38 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     write_drift_csv(base_of(o.output) + "_drift.csv", drift);
   }
   sum.passes = tracker.passes();
+  // The drift windows (docs/tumbler-scene.md, "Drift windows"): /drift_early, /drift_late and
+  // <run>_drift_early.csv, <run>_drift_late.csv, with the window bounds as root attributes.
+  if (!tracker.windows_recorded()) {
+    file->set_attribute("drift_windows", std::string("not recorded: resumed from a checkpoint that predates them"));
+    log << "drift windows not recorded (resumed from a checkpoint that predates them)\n";
+  } else {
+    for (std::size_t w = 0; w < tracker.windows().size(); ++w) {
+      const EntryWindow& win = tracker.windows()[w];
+      file->set_attribute(win.name + "_from_s", win.from);
+      file->set_attribute(win.name + "_to_s", win.to);
+      file->set_attribute(win.name + "_passes", static_cast<std::int64_t>(tracker.window_passes(w)));
+      const DriftColumns d = tracker.window_table(w);
+      if (w == 0) sum.early_passes = tracker.window_passes(w);
+      else sum.late_passes = tracker.window_passes(w);
+      if (d.x_m.empty()) continue;
+      file->write_table(win.name, drift_columns(d));
+      write_drift_csv(base_of(o.output) + "_" + win.name + ".csv", d);
+    }
+  }
+  // Averaged trajectories: /trajectories, /trajectory_starts and the two views.
+  std::vector<AveragedTrajectory> trajectories;
+  if (traj.recorded()) {
+    trajectories = traj.result();
+    file->write_table("trajectories", trajectory_curves(trajectories));
+    file->write_table("trajectory_starts", trajectory_starts(trajectories));
+    file->set_attribute("trajectory_depth_m", traj_settings.depth);
+    file->set_attribute("trajectory_start_radius_m", traj_settings.radius);
+    file->set_attribute("trajectory_start_from_s", traj_settings.from);
+    file->set_attribute("trajectory_start_to_s", traj_settings.to);
+    file->set_attribute("trajectory_follow_s", traj_settings.follow);
+    for (const auto& a : trajectories) sum.trajectories += static_cast<std::uint64_t>(a.started);
+  }
   const auto prof = axial_profile(S.particles(), planes);
   if (o.pictures && c.pictures) {
     const std::string b = base_of(o.output);
@@ -389,6 +457,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     plot_series_png(b + "_index.png", "axial segregation index", "t [s]", "I", t,
                     {{"I(t)", s.at("segregation_index")}});
     plot_profiles_png(b + "_profiles.png", prof.x, prof.c_small, prof.c_large);
+    if (sum.trajectories > 0) trajectories_png(b + "_trajectories", trajectories, "averaged trajectories, " + c.name);
   }
   file->finish();
   fs::remove(ckpt);

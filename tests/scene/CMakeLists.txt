@@ -10,3 +10,5 @@ tumbler_gtest(scene_combine_test SOURCES combine_test.cpp LIBS dem LABEL fast TI
 tumbler_gtest(scene_run_paper_test SOURCES scene_run_test.cpp LIBS dem LABEL long TIMEOUT 7200)
 target_compile_definitions(scene_run_paper_test PRIVATE TUMBLER_PAPER_TIER)
 tumbler_gtest(scene_drift_test SOURCES drift_test.cpp LIBS dem LABEL fast TIMEOUT 120)
+tumbler_gtest(scene_drift_window_test SOURCES drift_window_test.cpp LIBS dem LABEL fast TIMEOUT 120)
+tumbler_gtest(scene_trajectory_test SOURCES trajectory_test.cpp LIBS dem LABEL fast TIMEOUT 120)

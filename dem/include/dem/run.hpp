@@ -51,6 +51,8 @@ constexpr double kRadialThreshold = 1.3;
 struct RunSummary {
   std::size_t small = 0, large = 0, wall = 0;
   std::uint64_t passes = 0;  // flowing-layer passes in the drift table
+  std::uint64_t early_passes = 0, late_passes = 0;  // of those, entered in the drift windows
+  std::uint64_t trajectories = 0;  // averaged-trajectory starts (all points, both species)
   double simulated = 0, particle_steps_per_second = 0;
   double achieved_fill = 0, angle_of_repose = 0, flowing_layer = 0, surface_speed = 0;
   double corotation = 0, bed_corotation = 0, energy_residual_max = 0, energy_tolerance = 0;
