@@ -27,6 +27,7 @@ namespace {
 
 struct ModelOptions {
   std::string drift;  // empty: closure
+  std::string drift_group = "drift";  // HDF5 group of the table (drift, drift_early, drift_late)
   double radius = 0.07, fill = 0.3, large_fraction = 0.5;
   reduced::ClosureParameters closure;
   reduced::PredictionSettings solver;
@@ -37,6 +38,10 @@ void add_model_options(CLI::App* cmd, ModelOptions& m) {
                                 "drift table (CSV, or HDF5 with group /drift); without it the "
                                 "analytic closure is used")
                     ->check(CLI::ExistingFile);
+  cmd->add_option("--drift-group", m.drift_group,
+                  "HDF5 group of the drift table in a run file: drift (whole run), drift_early "
+                  "(entries 2-6 s), drift_late (entries after 3 turns)")
+      ->capture_default_str()->needs(drift);
   cmd->add_option("--radius", m.radius, "tumbler radius R [m]")->capture_default_str();
   cmd->add_option("--fill", m.fill, "fill fraction f, in (0, 1)")->capture_default_str();
   cmd->add_option("--large-fraction", m.large_fraction, "large-particle share φ, in (0, 1)")
@@ -62,7 +67,7 @@ void add_model_options(CLI::App* cmd, ModelOptions& m) {
 
 reduced::Transport transport_for(const ModelOptions& m, const reduced::Bed& bed) {
   if (m.drift.empty()) return reduced::closure_transport(bed, m.closure);
-  const reduced::DriftTable table = reduced::read_drift_table(m.drift);
+  const reduced::DriftTable table = reduced::read_drift_table(m.drift, m.drift_group);
   reduced::check_fits(table, bed);
   return reduced::transport_from_passes(reduced::interpolated_passes(table));
 }

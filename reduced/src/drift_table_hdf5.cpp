@@ -8,12 +8,22 @@
 
 namespace reduced {
 
-DriftTable read_drift_hdf5(const std::string& path) {
+namespace {
+void check_group_name(const std::string& g) {
+  if (g.empty() || g.find('/') != std::string::npos)
+    throw std::invalid_argument("drift group = '" + g +
+                                "' is not allowed: one plain HDF5 group name such as drift, "
+                                "drift_early or drift_late");
+}
+}  // namespace
+
+DriftTable read_drift_hdf5(const std::string& path, const std::string& name) {
+  check_group_name(name);
   const h5::Handle file = h5::open_file_read(path);
-  if (!h5::exists(file, "drift"))
-    throw std::invalid_argument(path + ": group /drift is missing");
-  const h5::Handle group(H5Gopen2(file.get(), "drift", H5P_DEFAULT), &H5Gclose, "open /drift");
-  const std::string where = path + ":/drift";
+  if (!h5::exists(file, name.c_str()))
+    throw std::invalid_argument(path + ": group /" + name + " is missing");
+  const h5::Handle group(H5Gopen2(file.get(), name.c_str(), H5P_DEFAULT), &H5Gclose, "open /" + name);
+  const std::string where = path + ":/" + name;
   DriftTable t;
   t.origin = where;
   t.x_m = h5::read_vector(group, "x_m", where);
@@ -34,12 +44,13 @@ DriftTable read_drift_hdf5(const std::string& path) {
   return t;
 }
 
-void write_drift_hdf5(const DriftTable& t, const std::string& path) {
+void write_drift_hdf5(const DriftTable& t, const std::string& path, const std::string& name) {
+  check_group_name(name);
   validate(t);
   const std::string tmp = path + ".partial";
   {
     const h5::Handle file = h5::create_file(tmp);
-    const h5::Handle group = h5::create_group(file, "drift");
+    const h5::Handle group = h5::create_group(file, name.c_str());
     h5::write_vector(group, "x_m", t.x_m);
     h5::write_vector(group, "mean_dx_small_m", t.mean_dx_small_m);
     h5::write_vector(group, "mean_dx_large_m", t.mean_dx_large_m);

@@ -109,6 +109,34 @@ TEST(DriftTable, HdfRoundTripAndMissingDataset) {
   EXPECT_THROW(read_drift_hdf5(temp_path("does-not-exist.h5")), std::runtime_error);
 }
 
+TEST(DriftTable, Hdf5GroupIsSelectable) {
+  // The DEM run file holds /drift, /drift_early and /drift_late: each is read by its name.
+  DriftTable t;
+  t.x_m = {0.0, 0.02, 0.04};
+  t.mean_dx_small_m = {0, 1e-4, 2e-4};
+  t.mean_dx_large_m = {0, -1e-4, -3e-4};
+  t.var_dx_small_m2 = t.var_dx_large_m2 = {1e-6, 2e-6, 3e-6};
+  t.pass_period_small_s = t.pass_period_large_s = {2, 2, 2};
+  const std::string p = temp_path("drift_late.h5");
+  write_drift_hdf5(t, p, "drift_late");
+  const DriftTable r = read_drift_table(p, "drift_late");
+  EXPECT_EQ(r.mean_dx_large_m, t.mean_dx_large_m);
+  EXPECT_NE(r.origin.find(":/drift_late"), std::string::npos);
+  try {
+    read_drift_table(p);  // the default group /drift is not in this file
+    ADD_FAILURE() << "read /drift from a file without it";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("group /drift is missing"), std::string::npos) << e.what();
+  }
+  try {
+    read_drift_table(p, "drift/early");
+    ADD_FAILURE() << "accepted a group path";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("drift group = 'drift/early'"), std::string::npos) << e.what();
+  }
+  std::remove(p.c_str());
+}
+
 TEST(DriftTable, SteffenInterpolationKeepsVarianceBetweenNeighbours) {
   DriftTable t;
   t.x_m = {-0.05, -0.02, 0.0, 0.01, 0.05};

@@ -36,12 +36,15 @@ inline constexpr const char* kOptionalColumns[] = {"pass_period_small_s", "pass_
 void validate(const DriftTable& table);
 
 DriftTable read_drift_csv(const std::string& path);
-DriftTable read_drift_hdf5(const std::string& path);  // group /drift, 1-D double datasets
-// Dispatches on the extension (.h5/.hdf5 → HDF5, anything else → CSV).
-DriftTable read_drift_table(const std::string& path);
+// HDF5: 1-D double datasets in one group, /drift by default; the DEM's run file also holds the
+// drift windows /drift_early and /drift_late (docs/tumbler-scene.md). `group` is one plain name.
+DriftTable read_drift_hdf5(const std::string& path, const std::string& group = "drift");
+// Dispatches on the extension (.h5/.hdf5 → HDF5 group `group`, anything else → CSV).
+DriftTable read_drift_table(const std::string& path, const std::string& group = "drift");
 
 void write_drift_csv(const DriftTable& table, const std::string& path);
-void write_drift_hdf5(const DriftTable& table, const std::string& path);
+void write_drift_hdf5(const DriftTable& table, const std::string& path,
+                      const std::string& group = "drift");
 
 // Refuses a table whose entry positions leave the sphere (|x_m| > R: millimetres by mistake?).
 void check_fits(const DriftTable& table, const Bed& bed);
