@@ -289,8 +289,11 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
     sim.set_timing(true);
     const std::uint64_t rebuilds0 = sim.rebuilds();
     const auto t0 = Clock::now();
-    for (std::uint64_t s = 1; s <= o.steps; ++s) {
-      sim.step();
+    for (std::uint64_t s = 0; s < o.steps;) {
+      // As `tumbler run`: the steps between two analyses in one call (one parallel region).
+      const std::uint64_t chunk = o.analysis_every > 0 ? o.analysis_every - s % o.analysis_every : o.steps;
+      sim.run(std::min(chunk, o.steps - s));
+      s += std::min(chunk, o.steps - s);
       if (o.analysis_every > 0 && s % o.analysis_every == 0) {
         const auto ta = Clock::now();
         analyse();

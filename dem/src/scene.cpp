@@ -56,9 +56,9 @@ void settle(Simulation& sim, const Case& c, const std::function<void(double)>& p
     cp.collision_time = st.tc;
     sim.set_contact(cp, st.dt);
     const auto steps = static_cast<long>(std::ceil(st.seconds / st.dt));
-    for (long k = 0; k < steps; ++k) {
-      sim.step();
-      if (progress && k % 2000 == 0) progress((done + static_cast<double>(k) * st.dt) / total);
+    for (long k = 0; k < steps; k += 2000) {
+      if (progress) progress((done + static_cast<double>(k) * st.dt) / total);
+      sim.run(static_cast<std::uint64_t>(std::min<long>(2000, steps - k)));
     }
     done += st.seconds;
   }

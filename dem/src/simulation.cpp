@@ -11,14 +11,14 @@
 #include <ostream>
 #include <string>
 #include <unordered_set>
+#include <utility>
+
+#include <omp.h>
 
 namespace dem {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 std::string fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -50,15 +50,6 @@ std::size_t Simulation::add_wall(const Wall& w) {
   rebuild();
   compute_forces();
   return walls_.size() - 1;
-}
-
-bool Simulation::needs_rebuild() const {
-  const double limit2 = 0.25 * s_.skin * s_.skin;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    const double dx = p_.x[i] - x0_[i], dy = p_.y[i] - y0_[i], dz = p_.z[i] - z0_[i];
-    if (dx * dx + dy * dy + dz * dz > limit2) return true;
-  }
-  return false;
 }
 
 void Simulation::mark_active_fixed() {
@@ -136,23 +127,6 @@ void Simulation::rebuild() {
   z0_ = p_.z;
 }
 
-void Simulation::kick(double h) {
-  const Vec3 g = s_.gravity;
-  const std::size_t n = p_.size();
-#pragma omp parallel for num_threads(std::max(1, s_.threads)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double im = p_.inv_mass[i];
-    if (im == 0.0) continue;  // fixed particles keep their prescribed velocity
-    p_.vx[i] += h * (p_.fx[i] * im + g.x);
-    p_.vy[i] += h * (p_.fy[i] * im + g.y);
-    p_.vz[i] += h * (p_.fz[i] * im + g.z);
-    const double ii = p_.inv_inertia[i];
-    p_.wx[i] += h * p_.tx[i] * ii;
-    p_.wy[i] += h * p_.ty[i] * ii;
-    p_.wz[i] += h * p_.tz[i] * ii;
-  }
-}
-
 void Simulation::set_fixed_rotation(double omega_x) {
   fixed_omega_ = omega_x;
   fixed_angle_ = 0.0;
@@ -166,15 +140,17 @@ void Simulation::set_fixed_rotation(double omega_x) {
 
 void Simulation::place_fixed() {
   const double c = std::cos(fixed_angle_), s = std::sin(fixed_angle_);
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (!p_.fixed(i)) continue;
-    const double y = c * ref_y_[i] - s * ref_z_[i], z = s * ref_y_[i] + c * ref_z_[i];
-    p_.x[i] = ref_x_[i];
-    p_.y[i] = y;
-    p_.z[i] = z;
-    p_.set_velocity(i, {0.0, -fixed_omega_ * z, fixed_omega_ * y});
-    p_.set_spin(i, {fixed_omega_, 0.0, 0.0});
-  }
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.fixed(i)) place_fixed_one(i, c, s);
+}
+
+void Simulation::place_fixed_one(std::size_t i, double c, double s) {
+  const double y = c * ref_y_[i] - s * ref_z_[i], z = s * ref_y_[i] + c * ref_z_[i];
+  p_.x[i] = ref_x_[i];
+  p_.y[i] = y;
+  p_.z[i] = z;
+  p_.set_velocity(i, {0.0, -fixed_omega_ * z, fixed_omega_ * y});
+  p_.set_spin(i, {fixed_omega_, 0.0, 0.0});
 }
 
 void Simulation::set_contact(const ContactParameters& contact, double dt) {
@@ -188,34 +164,114 @@ void Simulation::set_contact(const ContactParameters& contact, double dt) {
   compute_forces();
 }
 
-void Simulation::step() {
-  auto t0 = timing_ ? Clock::now() : Clock::time_point{};
-  const double dt = s_.dt;
-  kick(0.5 * dt);
+namespace {
+// Thread t's share [begin, end) of n items.
+std::pair<std::size_t, std::size_t> share(std::size_t n, int t, int threads) {
+  return {n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads),
+          n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads)};
+}
+}  // namespace
+
+void Simulation::run(std::uint64_t steps) {
+  // One parallel region for all the steps (waking threads costs more than a step's integration
+  // in a VM), with two barriers and one serial section (the rare rebuild) a step: the same
+  // operations per particle, in the same order, as separate loops kick–drift–check–forces–kick,
+  // so the result does not depend on the thread count.
+  if (steps == 0) return;
+  const int threads = observer_ ? 1 : std::max(1, s_.threads);
+  const double dt = s_.dt, h = 0.5 * dt, omega = fixed_omega_;
   const std::size_t n = p_.size();
-#pragma omp parallel for num_threads(std::max(1, s_.threads)) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (fixed_omega_ != 0.0 && p_.fixed(i)) continue;
-    p_.x[i] += dt * p_.vx[i];
-    p_.y[i] += dt * p_.vy[i];
-    p_.z[i] += dt * p_.vz[i];
+  const double limit2 = 0.25 * s_.skin * s_.skin;
+  prepare_lanes();
+  moved_flags_.assign(static_cast<std::size_t>(threads), 0);
+  const bool timing = timing_;
+  const double angle0 = fixed_angle_;
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const auto [b, e] = share(n, t, nt);
+    double angle = angle0;  // every thread accumulates the same angle, step by step
+    Clock::time_point ta{}, tb{}, tc{}, td{};
+    for (std::uint64_t step = 0; step < steps; ++step) {
+      if (timing && t == 0) ta = Clock::now();
+      if (omega != 0.0) angle += omega * dt;
+      const double fc = std::cos(angle), fs = std::sin(angle);
+      moved_flags_[static_cast<std::size_t>(t)] = kick_drift(b, e, h, dt, fc, fs, limit2) ? 1 : 0;
+      if (timing && t == 0) tb = Clock::now();
+#pragma omp barrier
+#pragma omp single
+      {
+        if (step > 0) finish_lanes();  // the previous step's totals
+        reset_lane_totals();
+        bool any = false;
+        for (int k = 0; k < nt; ++k) any = any || moved_flags_[static_cast<std::size_t>(k)];
+        if (any) rebuild();
+      }
+      if (timing && t == 0) tc = Clock::now();
+      for (int l = t; l < kLanes; l += nt) run_lane(l);
+#pragma omp barrier
+      if (timing && t == 0) td = Clock::now();
+      reduce_and_kick(b, e, h);
+      if (timing && t == 0) {
+        // Thread 0's own integration; the wait for the other thread and the rebuilds count as
+        // neighbour search, the lanes (to the slower one) as contacts and walls.
+        const auto sec = [](Clock::time_point x, Clock::time_point y) { return std::chrono::duration<double>(y - x).count(); };
+        timers_.integrate += sec(ta, tb) + sec(td, Clock::now());
+        timers_.rebuild += sec(tb, tc);
+        split_force_time(sec(tc, td));
+      }
+    }
+#pragma omp single
+    fixed_angle_ = angle;
   }
-  if (fixed_omega_ != 0.0) {
-    fixed_angle_ += fixed_omega_ * dt;
-    place_fixed();
+  finish_lanes();
+  for (std::uint64_t step = 0; step < steps; ++step) time_ += dt;
+  steps_ += steps;
+}
+
+bool Simulation::kick_drift(std::size_t b, std::size_t e, double h, double dt, double fc, double fs,
+                            double limit2) {
+  const Vec3 g = s_.gravity;
+  const bool rotating = fixed_omega_ != 0.0;
+  bool moved = false;
+  for (std::size_t i = b; i < e; ++i) {
+    const double im = p_.inv_mass[i];
+    if (im != 0.0) {  // fixed particles keep their prescribed velocity
+      p_.vx[i] += h * (p_.fx[i] * im + g.x);
+      p_.vy[i] += h * (p_.fy[i] * im + g.y);
+      p_.vz[i] += h * (p_.fz[i] * im + g.z);
+      const double ii = p_.inv_inertia[i];
+      p_.wx[i] += h * p_.tx[i] * ii;
+      p_.wy[i] += h * p_.ty[i] * ii;
+      p_.wz[i] += h * p_.tz[i] * ii;
+    }
+    if (rotating && im == 0.0) {
+      place_fixed_one(i, fc, fs);
+    } else {
+      p_.x[i] += dt * p_.vx[i];
+      p_.y[i] += dt * p_.vy[i];
+      p_.z[i] += dt * p_.vz[i];
+    }
+    const double dx = p_.x[i] - x0_[i], dy = p_.y[i] - y0_[i], dz = p_.z[i] - z0_[i];
+    moved = moved || dx * dx + dy * dy + dz * dz > limit2;
   }
-  if (timing_) {
-    timers_.integrate += seconds_since(t0);
-    t0 = Clock::now();
+  return moved;
+}
+
+void Simulation::reduce_and_kick(std::size_t b, std::size_t e, double h) {
+  reduce_forces(b, e);
+  const Vec3 g = s_.gravity;
+  for (std::size_t i = b; i < e; ++i) {
+    const double im = p_.inv_mass[i];
+    if (im == 0.0) continue;
+    p_.vx[i] += h * (p_.fx[i] * im + g.x);
+    p_.vy[i] += h * (p_.fy[i] * im + g.y);
+    p_.vz[i] += h * (p_.fz[i] * im + g.z);
+    const double ii = p_.inv_inertia[i];
+    p_.wx[i] += h * p_.tx[i] * ii;
+    p_.wy[i] += h * p_.ty[i] * ii;
+    p_.wz[i] += h * p_.tz[i] * ii;
   }
-  if (needs_rebuild()) rebuild();
-  if (timing_) timers_.rebuild += seconds_since(t0);
-  compute_forces();
-  if (timing_) t0 = Clock::now();
-  kick(0.5 * dt);
-  if (timing_) timers_.integrate += seconds_since(t0);
-  time_ += dt;
-  ++steps_;
 }
 
 double Simulation::potential_energy() const {

@@ -32,6 +32,24 @@ void Simulation::refresh_pair_constants() {
     c.fixed_side = p_.fixed(i) ? 1 : p_.fixed(j) ? 2 : 0;
     c.mu = c.fixed_side ? s_.friction_fixed : s_.friction;
   }
+  // The range of particle indices each lane's contacts touch: the lane zeroes and fills only
+  // that part of its buffer (the rest is +0), and the reduction reads only that part.
+  lanes_.resize(kLanes);
+  const std::size_t np = pairs_.size(), nw = wall_candidates_.size();
+  for (int l = 0; l < kLanes; ++l) {
+    Lane& lane = lanes_[static_cast<std::size_t>(l)];
+    std::size_t lo = p_.size(), hi = 0;
+    for (std::size_t k = np * l / kLanes; k < np * (l + 1) / kLanes; ++k) {
+      lo = std::min<std::size_t>(lo, pairs_[k].i);  // i < j
+      hi = std::max<std::size_t>(hi, pairs_[k].j + 1);
+    }
+    for (std::size_t k = nw * l / kLanes; k < nw * (l + 1) / kLanes; ++k) {
+      lo = std::min<std::size_t>(lo, wall_candidates_[k].i);
+      hi = std::max<std::size_t>(hi, wall_candidates_[k].i + 1);
+    }
+    lane.lo = std::min(lo, hi);
+    lane.hi = hi;
+  }
 }
 
 void Simulation::account(EnergyLedger& ledger, double m_eff, const Vec3& n, const Vec3& vel,
@@ -99,6 +117,8 @@ void Simulation::force_lane(int lane, Lane& out) {
   double elastic = 0.0, max_overlap = 0.0;
   std::size_t contacts = 0;
   if (!out.block) out.block = std::make_shared<ContactBlock>();
+  // The lane's thread zeroes its own buffer, so its cache lines stay with that core.
+  std::fill(F + 6 * out.lo, F + 6 * out.hi, 0.0);
   ContactBlock& B = *out.block;
 
   for (std::size_t b0 = p0; b0 < p1; b0 += ContactBlock::kSize) {
@@ -237,36 +257,44 @@ void Simulation::dispatch(int l, Lane& lane) {
   else track_energy_ ? force_lane<Model, Plain, true, false>(l, lane) : force_lane<Model, Plain, false, false>(l, lane);
 }
 
-void Simulation::compute_forces() {
-  const auto t_forces = timing_ ? Clock::now() : Clock::time_point{};
-  const std::size_t n = p_.size();
+void Simulation::prepare_lanes() {
   lanes_.resize(kLanes);
+  for (auto& l : lanes_) l.force.resize(6 * p_.size());
+  reset_lane_totals();
+}
+
+void Simulation::reset_lane_totals() {
   for (auto& l : lanes_) {
-    l.force.assign(6 * n, 0.0);
     l.ledger = {};
     l.elastic = l.max_overlap = 0.0;
     l.contacts = 0;
+    l.pair_seconds = l.wall_seconds = 0.0;
   }
-  // An observer is not thread-safe: run the lanes one after the other (same sums).
-  const int threads = observer_ ? 1 : std::max(1, s_.threads);
-  auto run_lane = [&](int l) {
-    Lane& lane = lanes_[static_cast<std::size_t>(l)];
-    const bool plain = KernelConstants(law_.parameters(), 0.0, 0.0).plain();
-    if (law_.parameters().tangential == TangentialModel::cundall_strack)
-      plain ? dispatch<TangentialModel::cundall_strack, true>(l, lane) : dispatch<TangentialModel::cundall_strack, false>(l, lane);
-    else
-      plain ? dispatch<TangentialModel::literal_sign, true>(l, lane) : dispatch<TangentialModel::literal_sign, false>(l, lane);
-  };
-#pragma omp parallel for num_threads(threads) schedule(static, 1)
-  for (int l = 0; l < kLanes; ++l) run_lane(l);
-  // Lane 0's sums plus lane 1's, in that order, into the particle arrays.
-  static_assert(kLanes == 2);
-  const double* __restrict B0 = lanes_[0].force.data();
-  const double* __restrict B1 = lanes_[1].force.data();
+}
+
+void Simulation::reduce_forces(std::size_t begin, std::size_t end) {
+  // F = lane 0's sum + lane 1's sum, outside a lane's range its sum is +0 (as a zeroed buffer).
+  const Lane& L0 = lanes_[0];
+  const Lane& L1 = lanes_[1];
+  const double* __restrict B0 = L0.force.data();
+  const double* __restrict B1 = L1.force.data();
   double* F[6] = {p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    for (int c = 0; c < 6; ++c) F[c][i] = B0[6 * i + c] + B1[6 * i + c];
+  for (std::size_t i = begin; i < end; ++i) {
+    const bool in0 = i >= L0.lo && i < L0.hi, in1 = i >= L1.lo && i < L1.hi;
+    for (int c = 0; c < 6; ++c) F[c][i] = (in0 ? B0[6 * i + c] : 0.0) + (in1 ? B1[6 * i + c] : 0.0);
+  }
+}
+
+void Simulation::run_lane(int l) {
+  Lane& lane = lanes_[static_cast<std::size_t>(l)];
+  const bool plain = KernelConstants(law_.parameters(), 0.0, 0.0).plain();
+  if (law_.parameters().tangential == TangentialModel::cundall_strack)
+    plain ? dispatch<TangentialModel::cundall_strack, true>(l, lane) : dispatch<TangentialModel::cundall_strack, false>(l, lane);
+  else
+    plain ? dispatch<TangentialModel::literal_sign, true>(l, lane) : dispatch<TangentialModel::literal_sign, false>(l, lane);
+}
+
+void Simulation::finish_lanes() {
   elastic_ = max_overlap_ = 0.0;
   contacts_ = 0;
   for (const auto& l : lanes_) {
@@ -278,18 +306,29 @@ void Simulation::compute_forces() {
     ledger_.friction += l.ledger.friction;
     ledger_.spring_lost += l.ledger.spring_lost;
   }
-  if (timing_) {
-    // The loop's wall time, shared between pairs and walls by the lanes' own measures.
-    const double total = seconds_since(t_forces);
-    double ps = 0.0, ws = 0.0;
-    for (const auto& l : lanes_) {
-      ps += l.pair_seconds;
-      ws += l.wall_seconds;
-    }
-    const double wall_share = ps + ws > 0.0 ? ws / (ps + ws) : 0.0;
-    timers_.walls += total * wall_share;
-    timers_.forces += total * (1.0 - wall_share);
+}
+
+void Simulation::split_force_time(double seconds) {
+  // The loop's wall time, shared between pairs and walls by the lanes' own measures.
+  double ps = 0.0, ws = 0.0;
+  for (const auto& l : lanes_) {
+    ps += l.pair_seconds;
+    ws += l.wall_seconds;
   }
+  const double wall_share = ps + ws > 0.0 ? ws / (ps + ws) : 0.0;
+  timers_.walls += seconds * wall_share;
+  timers_.forces += seconds * (1.0 - wall_share);
+}
+
+void Simulation::compute_forces() {
+  // Outside step() (construction, new walls or contact law): forces only, no kick.
+  const auto t_forces = timing_ ? Clock::now() : Clock::time_point{};
+  const std::size_t n = p_.size();
+  prepare_lanes();
+  for (int l = 0; l < kLanes; ++l) run_lane(l);
+  reduce_forces(0, n);
+  finish_lanes();
+  if (timing_) split_force_time(seconds_since(t_forces));
 }
 
 }  // namespace dem

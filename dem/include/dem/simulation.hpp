@@ -94,8 +94,8 @@ class Simulation {
   void save(std::ostream& out) const;
   void load(std::istream& in);
   std::size_t active_fixed() const { return active_fixed_; }
-  void step();
-  void run(std::uint64_t steps) { for (std::uint64_t s = 0; s < steps; ++s) step(); }
+  void step() { run(1); }
+  void run(std::uint64_t steps);
 
   Particles& particles() { return p_; }
   const Particles& particles() const { return p_; }
@@ -123,8 +123,11 @@ class Simulation {
     Vec3 history;
   };
   void rebuild();
-  bool needs_rebuild() const;
-  void kick(double half_dt);
+  // The parts of step(), each over a thread's share [begin, end) of the particles.
+  bool kick_drift(std::size_t begin, std::size_t end, double half_dt, double dt, double cos_a,
+                  double sin_a, double limit2);  // true if one moved more than skin/2
+  void reduce_and_kick(std::size_t begin, std::size_t end, double half_dt);
+  std::vector<char> moved_flags_;  // per thread, this step
   void mark_active_fixed();
   // The force loop runs in a fixed number of lanes, each over a fixed share of the pairs and
   // wall contacts with its own accumulators, summed in lane order: bit-identical results on any
@@ -137,12 +140,19 @@ class Simulation {
     std::size_t contacts = 0;
     double pair_seconds = 0.0, wall_seconds = 0.0;  // this call's, when timing is on
     std::shared_ptr<ContactBlock> block;             // the pair loop's scratch
+    std::size_t lo = 0, hi = 0;                      // particles [lo, hi) this lane touches
   };
   std::vector<Lane> lanes_;
   template <TangentialModel Model, bool Plain, bool Energy, bool Observe>
   void force_lane(int lane, Lane& out);
   template <TangentialModel Model, bool Plain>
   void dispatch(int lane, Lane& out);
+  void prepare_lanes();
+  void reduce_forces(std::size_t begin, std::size_t end);
+  void run_lane(int lane);
+  void reset_lane_totals();
+  void finish_lanes();
+  void split_force_time(double seconds);
   // Per pair, constant between rebuilds: worked out once beside the pair list.
   struct PairConstants {
     double m_eff = 0.0, mu = 0.0;
@@ -173,6 +183,7 @@ class Simulation {
   std::vector<std::uint8_t> include_;  // which particles take part in the pair search
   std::size_t active_fixed_ = 0;
   void place_fixed();
+  void place_fixed_one(std::size_t i, double cos_a, double sin_a);
 
   bool track_energy_ = false;
   EnergyLedger ledger_;
