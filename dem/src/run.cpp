@@ -188,8 +188,11 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     const std::string stored = read_attribute_string(o.output + ".partial", "case_toml");
     if (stored != to_toml(c))
       throw std::runtime_error("--resume: " + o.case_path + " differs from the case this run was started with");
-    file.emplace(RunFile::reopen(o.output, sim->time()));
-    log << "resuming " << o.output << " at t = " << sim->time() << " s (step " << sim->steps() << ")\n";
+    // Snapshots and profiles carry the rotation time tk(k) = k dt (k steps since rotation began),
+    // not the simulation clock (which includes settling): trim by the same time.
+    const double t_rotation = static_cast<double>(sim->steps() - st.rotation_step0) * c.dt();
+    file.emplace(RunFile::reopen(o.output, t_rotation));
+    log << "resuming " << o.output << " at t = " << t_rotation << " s of rotation (step " << sim->steps() << ")\n";
   } else {
     Particles bed;
     if (!o.bed_in.empty()) {

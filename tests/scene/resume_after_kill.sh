@@ -22,8 +22,13 @@ h5dump -a /complete "$work/b.h5.partial" | grep -q "(0): 0" || { echo "FAIL: par
 
 "$tumbler" run "$case" --out "$work/b.h5" --resume --quiet --no-pictures > "$work/b2.log"
 h5dump -a /complete "$work/b.h5" | grep -q "(0): 1" || { echo "FAIL: resumed file not complete"; exit 1; }
-for group in /series /snapshots /profiles; do
+# The drift tables and averaged trajectories are checked too where the run wrote them.
+groups=(/series /snapshots /profiles)
+for g in /drift /drift_early /drift_late /trajectories /trajectory_starts; do
+  h5ls "$work/a.h5/${g#/}" > /dev/null 2>&1 && groups+=("$g")
+done
+for group in "${groups[@]}"; do
   h5diff "$work/a.h5" "$work/b.h5" "$group" "$group" > "$work/diff.txt" 2>&1 || {
     echo "FAIL: $group differs between the uninterrupted and the resumed run"; head -20 "$work/diff.txt"; exit 1; }
 done
-echo "resumed run is bit-identical to the uninterrupted one (/series, /snapshots, /profiles)"
+echo "resumed run is bit-identical to the uninterrupted one (${groups[*]})"
