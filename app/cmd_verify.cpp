@@ -47,6 +47,7 @@ void add_verify_command(CLI::App& root) {
     if (report.failures() > 0) exit_code() = 1;
   });
   add_verify_reduced(*verify_cmd);
+  add_verify_agreement(*verify_cmd);
 }
 
 }  // namespace app

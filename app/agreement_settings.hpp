@@ -1,0 +1,29 @@
+// The settings of the blind DEM -> reduced prediction (cases/agreement/settings.toml,
+// docs/agreement.md): drift windows (checked against the DEM's constants), the reduced model's
+// discretisation, the fill it uses, DEM thresholds and the agreement tolerances. Every key is
+// required; a missing key, a wrong type or a value out of range throws std::invalid_argument
+// naming the file, the key, the value and the allowed range.
+#pragma once
+
+#include <string>
+
+namespace app {
+
+struct AgreementSettings {
+  std::string source;  // the file read
+  double early_from_s = 2.0, early_to_s = 6.0, late_from_turns = 3.0;
+  int min_count = 5;
+  double se_target_m = 2e-4;
+  int cells = 200;
+  double rel_tol = 1e-6, abs_tol = 1e-9;
+  bool achieved_fill = true;  // fill = "achieved" (else "case")
+  double settled_window_s = 50.0, pattern_threshold = 0.05, t_half_smoothing_s = 2.0,
+         max_time_s = 300.0;
+  double di_tolerance = 0.1, ratio_tolerance = 2.0;
+};
+
+AgreementSettings read_agreement_settings(const std::string& path);
+// The default file, relative to the source tree (set at build time).
+std::string default_agreement_settings_path();
+
+}  // namespace app

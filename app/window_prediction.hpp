@@ -1,0 +1,36 @@
+// The reduced model's blind prediction from one drift window of a DEM run file (/drift_early,
+// /drift_late, or /drift), with the settings of cases/agreement/settings.toml, and its comparison
+// with the DEM's own result (docs/agreement.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "agreement_settings.hpp"
+#include "dem_result.hpp"
+#include "reduced/prediction.hpp"
+
+namespace app {
+
+struct WindowPrediction {
+  std::string group, label;      // "drift_early", "early (entries 2-6 s)"
+  double from = 0, to = 0, passes = 0;
+  std::vector<double> x, mean_small, mean_large, se_small, se_large, n_small, n_large;
+  double se_small_median = NAN, se_large_median = NAN;
+  bool ok = false;               // a prediction was made
+  std::string error;             // why not (missing table, too few rows, solver failure)
+  reduced::Prediction prediction;
+};
+
+WindowPrediction predict_window(const DemResult& dem, const std::string& group,
+                                const AgreementSettings& s);
+
+struct Comparison {
+  bool available = false;        // DEM settled and a prediction exists
+  bool pattern_agrees = false;
+  double d_index = NAN, d_index_error = NAN;  // I_pred - I_inf(DEM) and the DEM's error
+  double half_time_ratio = NAN;  // t_half(pred) / t_half(DEM)
+};
+Comparison compare(const DemResult& dem, const WindowPrediction& w);
+
+}  // namespace app
