@@ -102,6 +102,6 @@ AgreementSettings read_agreement_settings(const std::string& path) {
   return s;
 }
 
-std::string default_agreement_settings_path() { return TUMBLER_SOURCE_DIR "/cases/agreement/settings.toml"; }
+std::string default_agreement_settings_path() { return TUMBLER_SOURCE_DIR "/docs/agreement-settings.toml"; }
 
 }  // namespace app

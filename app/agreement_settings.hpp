@@ -1,4 +1,4 @@
-// The settings of the blind DEM -> reduced prediction (cases/agreement/settings.toml,
+// The settings of the blind DEM -> reduced prediction (docs/agreement-settings.toml,
 // docs/agreement.md): drift windows (checked against the DEM's constants), the reduced model's
 // discretisation, the fill it uses, DEM thresholds and the agreement tolerances. Every key is
 // required; a missing key, a wrong type or a value out of range throws std::invalid_argument

@@ -19,7 +19,7 @@ void add_pipeline_command(CLI::App& root) {
   cmd->add_option("case", o->case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out_dir, "output directory (run.h5, report.md, pictures)")->capture_default_str();
   cmd->add_flag("--quick", o->quick, "cap the rotation at the late window's start + 3 s (CI; use a tiny case)");
-  cmd->add_option("--settings", o->settings_path, "prediction settings (default cases/agreement/settings.toml)")
+  cmd->add_option("--settings", o->settings_path, "prediction settings (default docs/agreement-settings.toml)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--force", o->force, "replace an existing DIR/run.h5");
   cmd->add_flag("--resume", o->resume, "continue a killed DEM run from DIR/run.h5.ckpt");

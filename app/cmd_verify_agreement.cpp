@@ -121,7 +121,7 @@ void add_verify_agreement(CLI::App& verify_cmd) {
   cmd->add_option("--out", o->out, "output directory for --quick")->capture_default_str();
   auto* runs = cmd->add_option("--runs", o->runs, "directory of finished run files (*.h5), e.g. out/study")
                    ->check(CLI::ExistingDirectory)->excludes(quick);
-  cmd->add_option("--settings", o->settings, "prediction settings (default cases/agreement/settings.toml)")
+  cmd->add_option("--settings", o->settings, "prediction settings (default docs/agreement-settings.toml)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--output", o->output, "--runs: also write the table to this markdown file")->needs(runs);
   cmd->callback([o] {

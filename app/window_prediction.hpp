@@ -1,5 +1,5 @@
 // The reduced model's blind prediction from one drift window of a DEM run file (/drift_early,
-// /drift_late, or /drift), with the settings of cases/agreement/settings.toml, and its comparison
+// /drift_late, or /drift), with the settings of docs/agreement-settings.toml, and its comparison
 // with the DEM's own result (docs/agreement.md).
 #pragma once
 
