@@ -24,6 +24,13 @@ double dem_half_time(const std::vector<double>& t, const std::vector<double>& I,
   return NAN;
 }
 
+double mean_radial(const DemResult& d, double from, double to) {
+  double s = 0, n = 0;
+  for (std::size_t k = 0; k < d.radial.size() && k < d.t.size(); ++k)
+    if (d.t[k] >= from && d.t[k] < to && std::isfinite(d.radial[k])) s += d.radial[k], n += 1;
+  return n > 0 ? s / n : NAN;
+}
+
 DemResult read_dem_result(const std::string& run_file, const AgreementSettings& s) {
   DemResult r;
   r.run_file = run_file;
@@ -35,6 +42,11 @@ DemResult read_dem_result(const std::string& run_file, const AgreementSettings& 
   r.index = dem::read_series(run_file, "segregation_index");
   if (r.t.size() != r.index.size() || r.t.empty())
     throw std::runtime_error(run_file + ": /series/time and /series/segregation_index differ in length or are empty");
+  try {
+    r.radial = dem::read_series(run_file, "radial_segregation");
+  } catch (const std::exception&) {
+    r.radial.clear();
+  }
   const double duration = r.t.back();
   r.settled = dem::settled_test(r.t, r.index, std::min(s.settled_window_s, 0.5 * duration));
   if (!r.settled.settled) r.pattern = "not settled";

@@ -16,7 +16,7 @@ struct DemResult {
   std::string run_file;
   dem::Case c;
   double fill_achieved = 0;
-  std::vector<double> t, index;
+  std::vector<double> t, index, radial;  // radial: /series/radial_segregation (empty if absent)
   dem::SettledTest settled;
   std::string pattern;          // "SLS", "LSL", "none", or "not settled"
   double trend_per_100s = 0;    // least-squares slope of I over the settled window [1/(100 s)]
@@ -26,6 +26,9 @@ struct DemResult {
 
 // Reads a complete run file (throws naming the file if it is partial or lacks the series).
 DemResult read_dem_result(const std::string& run_file, const AgreementSettings& s);
+
+// Mean of the radial segregation measure over samples with from <= t < to (NaN if none).
+double mean_radial(const DemResult& d, double from, double to);
 
 // First time the trailing running mean of I over `smoothing` seconds reaches i_inf/2 (same sign);
 // NaN if never or if i_inf == 0.

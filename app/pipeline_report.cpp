@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dem/pictures.hpp"
+#include "dem/run.hpp"
 #include "pipeline.hpp"
 #include "reduced/output.hpp"
 
@@ -135,13 +136,16 @@ std::string write_pipeline_report(const std::string& dir, const PipelineResult& 
   md << "| t_half (running mean over " << f("%.3g", s.t_half_smoothing_s) << " s) | " << f("%.3g s", r.dem.t_half) << " |\n\n";
 
   md << "## Measured drift per species\n\n![measured drift](drift.png)\n\n";
-  md << "| window | passes entered | rows | median SE small / large [mm] | target SE " << f("%.3g", s.se_target_m * 1e3) << " mm |\n| --- | --- | --- | --- | --- |\n";
+  md << "| window | passes entered | rows | median SE small / large [mm] | target SE " << f("%.3g", s.se_target_m * 1e3)
+     << " mm | radial segregation (mean over the window; > " << f("%.2g", dem::kRadialThreshold)
+     << ": segregated) |\n| --- | --- | --- | --- | --- | --- |\n";
   for (const WindowPrediction* w : {&r.early, &r.late}) {
     const bool reached = std::isfinite(w->se_small_median) && w->se_small_median <= s.se_target_m &&
                          std::isfinite(w->se_large_median) && w->se_large_median <= s.se_target_m;
     md << "| " << w->label << " | " << f("%.0f", w->passes) << " | " << w->x.size() << " | "
        << f("%.3f", w->se_small_median * 1e3) << " / " << f("%.3f", w->se_large_median * 1e3) << " | "
-       << (w->x.empty() ? "no table" : reached ? "reached" : "not reached") << " |\n";
+       << (w->x.empty() ? "no table" : reached ? "reached" : "not reached") << " | "
+       << f("%.2f", mean_radial(r.dem, w->from, w->to)) << " |\n";
   }
   md << "\n## Predictions of the reduced model\n\n| window | pattern | I_inf | t_half [s] | steady | vs DEM: pattern | ΔI | t_half ratio |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& [w, cmp] : {std::pair{&r.early, &r.early_vs_dem}, std::pair{&r.late, &r.late_vs_dem}}) {
