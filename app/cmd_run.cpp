@@ -1,6 +1,7 @@
 // `tumbler run CASE`: a DEM run of a tumbler case to its HDF5 file, pictures and summary.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -33,9 +34,12 @@ void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
   std::printf("averaged trajectories %llu starts within 1 mm of 4 points 3 mm below the surface, 2-6 s (/trajectories)\n",
               static_cast<unsigned long long>(s.trajectories));
   std::printf("radial segregation   %s\n", s.radially_segregated ? "yes (large particles at the surface)" : "not yet");
-  std::printf("energy budget        max |dE - W + D| / W = %.3g (tolerance 5 dt/tc = %.3g) %s\n",
-              s.energy_residual_max, s.energy_tolerance,
-              s.energy_residual_max <= s.energy_tolerance ? "closes" : "DOES NOT CLOSE");
+  if (std::isnan(s.energy_residual_max))
+    std::printf("energy budget        not tracked (output.energy_budget = false)\n");
+  else
+    std::printf("energy budget        max |dE - W + D| / W = %.3g (tolerance 5 dt/tc = %.3g) %s\n",
+                s.energy_residual_max, s.energy_tolerance,
+                s.energy_residual_max <= s.energy_tolerance ? "closes" : "DOES NOT CLOSE");
   std::printf("segregation index    I = %+.4f +- %.4f over the last %.3g s (fluctuation %.4f)\n",
               s.settled.i_inf, s.settled.i_inf_error, s.settled.window, s.settled.fluctuation);
   if (s.settled.settled)

@@ -196,6 +196,7 @@ Case parse_case(const std::string& toml_text, const std::string& source_name) {
     c.checkpoint_wall_seconds = t.optional_number("checkpoint_wall_s", closed(1.0, 1e6))
                                     .value_or(c.checkpoint_wall_seconds);
     c.pictures = t.boolean("pictures", true);
+    c.energy_budget = t.boolean("energy_budget", true);
     t.finish();
   }
   top.finish();
@@ -268,7 +269,8 @@ std::string to_toml(const Case& c) {
     << "profile_interval_s = " << num(c.profile_interval) << "\n"
     << "snapshot_interval_s = " << num(c.snapshot_interval) << "\n"
     << "checkpoint_wall_s = " << num(c.checkpoint_wall_seconds) << "\n"
-    << "pictures = " << (c.pictures ? "true" : "false") << "\n";
+    << "pictures = " << (c.pictures ? "true" : "false") << "\n"
+    << "energy_budget = " << (c.energy_budget ? "true" : "false") << "\n";
   return o.str();
 }
 
@@ -292,7 +294,8 @@ bool same_case(const Case& a, const Case& b) {
          a.skin == b.skin && a.settle_time == b.settle_time && a.duration == b.duration &&
          a.seed == b.seed && a.threads == b.threads && a.series_interval == b.series_interval &&
          a.profile_interval == b.profile_interval && a.snapshot_interval == b.snapshot_interval &&
-         a.checkpoint_wall_seconds == b.checkpoint_wall_seconds && a.pictures == b.pictures;
+         a.checkpoint_wall_seconds == b.checkpoint_wall_seconds && a.pictures == b.pictures &&
+         a.energy_budget == b.energy_budget;
 }
 
 }  // namespace dem

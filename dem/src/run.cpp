@@ -232,7 +232,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     log << "achieved bulk fill from the settled free surface: " << st.achieved_fill << " (requested " << c.fill << ")\n";
     file->set_attribute("achieved_fill", st.achieved_fill);
     start_rotation(*sim, c);
-    sim->set_energy_tracking(true);
+    sim->set_energy_tracking(c.energy_budget);
     st.rotation_step0 = sim->steps();
     st.energy0 = sim->mechanical_energy();
     st.ledger0 = sim->energy_ledger();
@@ -275,10 +275,12 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     s["bed_corotation"].push_back(bed_corotation(p, fs_, c.radius, dl, c.omega()));
     s["max_overlap"].push_back(S.max_overlap());
     s["outside"].push_back(static_cast<double>(outside));
-    s["wall_work_J"].push_back(W);
-    s["dissipation_J"].push_back(D);
+    // Without the budget (output.energy_budget = false) W and D are not tracked: NaN, not 0.
+    const double off = c.energy_budget ? 1.0 : NAN;
+    s["wall_work_J"].push_back(W * off);
+    s["dissipation_J"].push_back(D * off);
     s["mechanical_energy_change_J"].push_back(dE);
-    s["energy_residual"].push_back(std::fabs(W) > 0 ? (dE - W + D) / std::fabs(W) : 0.0);
+    s["energy_residual"].push_back(std::fabs(W) > 0 ? (dE - W + D) / std::fabs(W) * off : 0.0 * off);
     return outside;
   };
 
@@ -383,6 +385,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     }
   sum.slumping = n_flow > 0 && low > n_flow / 10;
   for (double r : s.at("energy_residual")) sum.energy_residual_max = std::max(sum.energy_residual_max, std::fabs(r));
+  if (!c.energy_budget) sum.energy_residual_max = NAN;
   const auto& rs = s.at("radial_segregation");
   sum.radially_segregated = !rs.empty() && rs.back() > kRadialThreshold;
   sum.settled = settled_test(t, s.at("segregation_index"), std::min(kSettledWindow, 0.5 * c.duration));

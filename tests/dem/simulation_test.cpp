@@ -47,6 +47,26 @@ TEST(Simulation, HistorySurvivesNeighbourListRebuilds) {
   }
 }
 
+TEST(Simulation, EnergyTrackingChangesNoTrajectory) {
+  // output.energy_budget = false switches the ledger off to save time: the trajectory must be the
+  // same to the last bit (the ledger only reads the contact quantities).
+  auto a = oblique_scene(2e-4), b = oblique_scene(2e-4);
+  a.set_energy_tracking(true);
+  b.set_energy_tracking(false);
+  for (int k = 0; k < 3000; ++k) {
+    a.step();
+    b.step();
+  }
+  EXPECT_GT(a.energy_ledger().dashpot, 0.0);
+  EXPECT_EQ(b.energy_ledger().dashpot, 0.0);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(a.particles().x[i], b.particles().x[i]);
+    EXPECT_EQ(a.particles().y[i], b.particles().y[i]);
+    EXPECT_EQ(a.particles().z[i], b.particles().z[i]);
+    EXPECT_EQ(a.particles().wx[i], b.particles().wx[i]);
+  }
+}
+
 TEST(Simulation, HistoryIsDroppedWhenTheContactOpens) {
   // Two identical oblique wall impacts in sequence on one Simulation: the second must not
   // remember the first (the same result to the last bit).

@@ -59,6 +59,7 @@ rc::Gen<dem::Case> valid_case() {
     c.snapshot_interval = *real(2e-3, 1e6);
     c.checkpoint_wall_seconds = *real(1.0, 1e6);
     c.pictures = *rc::gen::arbitrary<bool>();
+    c.energy_budget = *rc::gen::arbitrary<bool>();
     return c;
   });
 }

@@ -51,6 +51,7 @@ struct Case {
   double snapshot_interval = 5.0;    // s between particle snapshots
   double checkpoint_wall_seconds = 300.0;  // wall-clock s between checkpoints
   bool pictures = true;
+  bool energy_budget = true;  // track W, D and the budget (about 12 % of a step)
 
   double omega() const { return rpm * 2.0 * 3.14159265358979323846 / 60.0; }
   double dt() const { return contact.collision_time / dt_ratio; }
