@@ -398,6 +398,13 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   if (stopped_early) {
     file->flush();
     write_checkpoint(ckpt, S, st, tracker, traj);
+    // The drift windows so far, as CSV: a closed window's table (the early one, once its last
+    // passes have ended) is final, so a prediction from it can be made, and recorded, before the
+    // run ends (docs/agreement.md). The finished run rewrites them.
+    if (tracker.windows_recorded())
+      for (std::size_t w = 0; w < tracker.windows().size(); ++w)
+        if (const DriftColumns d = tracker.window_table(w); !d.x_m.empty())
+          write_drift_csv(base_of(o.output) + "_" + tracker.windows()[w].name + ".csv", d);
     log << "stopped after " << wall_s << " s wall at t = " << sum.simulated << " s; resume with --resume\n";
     return sum;  // RunFile closes as .partial (complete = 0)
   }
