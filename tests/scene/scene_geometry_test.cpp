@@ -141,6 +141,21 @@ TEST(FillingAndSurface, LooseBedHasTheCaseCountsAndTheFillFormulaInverts) {
     EXPECT_NEAR(dem::fill_below(reduced::make_bed(0.035, f).surface_height, 0.035), f, 1e-9);
 }
 
+TEST(Corotation, SolidBodyRotationReadsOneAndAHalfSpeedBedReadsAHalf) {
+  // The slip measure on a bed in exact solid-body rotation v = Ω x̂ × r: 1 for Ω = ω, ½ for
+  // Ω = ω/2 (a bed slipping at half the wall's rate), for the whole bed and the outer layer.
+  const double R = 0.035, omega = 1.5708, d = 0.003;
+  for (const double share : {1.0, 0.5}) {
+    auto p = perfect_bands(R, 0.3, 0.5, d, false);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      p.set_velocity(i, cross(Vec3{share * omega, 0.0, 0.0}, p.position(i)));
+    const auto fs = dem::fit_free_surface(p, R);
+    ASSERT_TRUE(fs.valid);
+    EXPECT_NEAR(dem::bed_corotation(p, fs, R, 0.004, omega), share, 1e-12);
+    EXPECT_NEAR(dem::wall_corotation(p, fs, R, 0.004, omega), share, 1e-12);
+  }
+}
+
 TEST(SettledTest, ConstantWithNoiseIsSettledARampIsNot) {
   std::mt19937_64 rng(1);
   std::normal_distribution<double> noise(0.0, 0.01);
