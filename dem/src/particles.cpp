@@ -39,6 +39,19 @@ std::size_t Particles::add_fixed(const Vec3& position, double r, const Vec3& vel
   return size() - 1;
 }
 
+void Particles::permute(const std::vector<std::size_t>& order) {
+  if (order.size() != size()) throw std::invalid_argument("Particles::permute: order has the wrong size");
+  auto apply = [&](auto& a) {
+    auto b = a;
+    for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
+    a = std::move(b);
+  };
+  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
+                  &mass, &inv_mass, &inv_inertia})
+    apply(*a);
+  apply(species);
+}
+
 double Particles::kinetic_energy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < size(); ++i) {

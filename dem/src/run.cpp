@@ -317,6 +317,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
         settled_test(st.series.at("time"), st.series.at("segregation_index"), kSettledWindow).settled) {
       log << "settled test passed at t = " << tk(k) << " s: run ends here (--until-settled)\n";
       total = k;
+      if (k % k_series != 0) sample(k);  // the last step is always sampled
     }
     if (k % k_profile == 0) {
       const auto prof = axial_profile(S.particles(), planes);

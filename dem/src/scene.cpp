@@ -1,9 +1,11 @@
 #include "dem/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <istream>
 #include <limits>
+#include <numeric>
 #include <numbers>
 #include <ostream>
 #include <sstream>
@@ -26,8 +28,17 @@ SimulationSettings settings_of(const Case& c) {
 }
 
 Simulation build_scene(const Case& c, Particles bed) {
+  // Particles in order along the axis (a stable sort by x): pairs, which are sorted by their
+  // first index, then fall into the two force lanes by axial half, so each lane touches mostly
+  // the particles of its own half, and so does each thread in the kicks. Axial motion is the
+  // slow one (segregation), so the order lasts (docs/performance.md).
+  std::vector<std::size_t> order(bed.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bed.x[a] < bed.x[b]; });
+  bed.permute(order);
   if (c.wall == WallKind::rough) {
-    const RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter);
+    RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter);
+    std::stable_sort(w.centres.begin(), w.centres.end(), [](const Vec3& a, const Vec3& b) { return a.x < b.x; });
     for (const Vec3& q : w.centres) bed.add_fixed(q, w.particle_radius, {}, kWall);
   }
   Simulation sim(std::move(bed), c.contact, settings_of(c));

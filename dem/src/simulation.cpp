@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <stdexcept>
 #include <istream>
 #include <ostream>
@@ -186,6 +187,13 @@ void Simulation::run(std::uint64_t steps) {
   moved_flags_.assign(static_cast<std::size_t>(threads), 0);
   const bool timing = timing_;
   const double angle0 = fixed_angle_;
+  // An exception must not leave a parallel region: the first one is kept, every thread stops at
+  // the next barrier, and it is thrown again after the region.
+  std::exception_ptr failure;
+  auto keep_failure = [&failure] {
+#pragma omp critical(dem_run_failure)
+    if (!failure) failure = std::current_exception();
+  };
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
@@ -205,11 +213,21 @@ void Simulation::run(std::uint64_t steps) {
         reset_lane_totals();
         bool any = false;
         for (int k = 0; k < nt; ++k) any = any || moved_flags_[static_cast<std::size_t>(k)];
-        if (any) rebuild();
+        try {
+          if (any) rebuild();
+        } catch (...) {
+          keep_failure();
+        }
       }
+      if (failure) break;  // after the single's barrier: every thread sees the same
       if (timing && t == 0) tc = Clock::now();
-      for (int l = t; l < kLanes; l += nt) run_lane(l);
+      try {
+        for (int l = t; l < kLanes; l += nt) run_lane(l);
+      } catch (...) {
+        keep_failure();
+      }
 #pragma omp barrier
+      if (failure) break;
       if (timing && t == 0) td = Clock::now();
       reduce_and_kick(b, e, h);
       if (timing && t == 0) {
@@ -224,6 +242,7 @@ void Simulation::run(std::uint64_t steps) {
 #pragma omp single
     fixed_angle_ = angle;
   }
+  if (failure) std::rethrow_exception(failure);
   finish_lanes();
   for (std::uint64_t step = 0; step < steps; ++step) time_ += dt;
   steps_ += steps;

@@ -8,6 +8,7 @@
 #include "dem/simulation.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -136,7 +137,10 @@ void Simulation::force_lane(int lane, Lane& out) {
       B.j[n] = static_cast<std::int32_t>(j);
       n += apart ? 0 : 1;
       double* h = H + 3 * k;
-      if (apart & ((h[0] != 0.0) | (h[1] != 0.0) | (h[2] != 0.0))) {
+      // By the bits, so that a history of −0 components is reset to +0 as well.
+      const std::uint64_t bits = std::bit_cast<std::uint64_t>(h[0]) | std::bit_cast<std::uint64_t>(h[1]) |
+                                 std::bit_cast<std::uint64_t>(h[2]);
+      if (apart & (bits != 0)) {
         if (Energy) out.ledger.spring_lost += 0.5 * law.tangential_stiffness(pc[k].m_eff) * norm2(Vec3{h[0], h[1], h[2]});
         h[0] = h[1] = h[2] = 0.0;
       }
@@ -274,6 +278,7 @@ void Simulation::reset_lane_totals() {
 
 void Simulation::reduce_forces(std::size_t begin, std::size_t end) {
   // F = lane 0's sum + lane 1's sum, outside a lane's range its sum is +0 (as a zeroed buffer).
+  static_assert(kLanes == 2);
   const Lane& L0 = lanes_[0];
   const Lane& L1 = lanes_[1];
   const double* __restrict B0 = L0.force.data();

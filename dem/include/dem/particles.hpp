@@ -43,6 +43,8 @@ struct Particles {
   double inertia(std::size_t i) const { return 0.4 * mass[i] * radius[i] * radius[i]; }
   // Translational plus rotational kinetic energy of the free particles [J].
   double kinetic_energy() const;
+  // Reorders every array so that particle k becomes the old particle order[k].
+  void permute(const std::vector<std::size_t>& order);
 };
 
 }  // namespace dem

@@ -114,7 +114,9 @@ class Simulation {
   std::size_t contact_count() const { return contacts_; }
   double max_overlap() const { return max_overlap_; }  // largest δ/(r_i + r_j) this step
 
-  // Forces for the current state (done at construction; call again after editing particles).
+  // Forces for the current state (done at construction). After editing particles' positions or
+  // velocities call it again; after editing masses or fixed flags, the per-pair constants are
+  // stale until the next rebuild (set_contact() refreshes them).
   void compute_forces();
 
  private:
