@@ -89,15 +89,16 @@ def main():
         sys.exit("speed_vs_error_table: no finished reference runs (tc = 1e-4 s, tc/dt = 50) in " + folder)
     ref = {k: mean_se([r[k] for r in groups[REFERENCE]]) for k, *_ in OBSERVABLES}
 
-    head = "| Δt_c [s] | Δt_c/Δt | seeds | core-s per simulated s |"
+    head = "| Δt_c [s] | Δt_c/Δt | seeds | steps per simulated s | cost vs the paper's |"
     for _, label, unit, _ in OBSERVABLES:
         head += " %s%s |" % (label, " [%s]" % unit if unit else "")
-    lines = [head, "|" + " --- |" * (4 + len(OBSERVABLES))]
+    lines = [head, "|" + " --- |" * (5 + len(OBSERVABLES))]
     rows = []
     for (tc, ratio), runs in sorted(groups.items(), key=lambda kv: (-kv[0][0], kv[0][1])):
-        # Cost: particle-steps per simulated second over the measured rate (one core).
-        cost = mean_se([r["particles"] * ratio / tc / r["rate"] for r in runs])[0]
-        line = "| %g | %d | %d | %.0f |" % (tc, ratio, len(runs), cost)
+        # Cost: steps per simulated second (the wall time of a step is the same for all settings
+        # of one scene; measured rates on a shared machine are too noisy to compare).
+        cost = ratio / tc
+        line = "| %g | %d | %d | %.0f | %.3g |" % (tc, ratio, len(runs), cost, cost / (REFERENCE[1] / REFERENCE[0]))
         row = {"tc": tc, "ratio": ratio, "cost": cost}
         for key, _, _, scale in OBSERVABLES:
             m, se, _ = mean_se([r[key] for r in runs])
@@ -106,7 +107,7 @@ def main():
             row[key] = z
             se_text = "" if math.isnan(se) else " ± %.3g" % (se * scale)
             z_text = "" if (tc, ratio) == REFERENCE else " (%+.1fσ)" % z
-            line += " %.3g%s%s |" % (m * scale, se_text, z_text)
+            line += " %.4g%s%s |" % (m * scale, se_text, z_text)
         lines.append(line)
         rows.append(row)
     table = "\n".join(lines)
@@ -130,7 +131,7 @@ def plot(rows, png_out):
     script = """set terminal pngcairo size 900,600
 set output '%s'
 set logscale x
-set xlabel 'cost: core-seconds per simulated second (R = 2.5 cm, 1 thread)'
+set xlabel 'cost: steps per simulated second'
 set ylabel '|difference from the paper settings| / seed-to-seed SD'
 set key outside right
 set grid

@@ -1,30 +1,42 @@
 #!/usr/bin/env bash
 # The long results study (docs/results.md): runs every case in cases/study/ until the settled
 # test passes or its duration, round robin in chunks of wall time so all scenes advance
-# together, each chunk resuming from the last one's checkpoint. Safe to kill at any moment and
-# to start again (in the next session): a finished case is skipped, an unfinished one resumes.
-#   scripts/study.sh [CHUNK_SECONDS]        (default 1200)
-# Outputs in out/study/; summaries for the repo: scripts/study-summary.sh.
+# together, each chunk resuming from the last one's checkpoint; JOBS runs at a time, one
+# thread each. Safe to kill at any moment and to start again (in the next session): a finished
+# case is skipped, an unfinished one resumes.
+#   scripts/study.sh [CHUNK_SECONDS] [JOBS]        (default 1200 and 1)
+# Outputs in out/study/; blind predictions from the early drift windows:
+# scripts/blind-predictions.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 chunk=${1:-1200}
+jobs=${2:-1}
 mkdir -p out/study
 # A private copy of the binary: a rebuild in the work tree never swaps it under a running study.
 cp build/release/app/tumbler out/study/tumbler
-while :; do
-  pending=0
-  for case in cases/study/*.toml; do
-    name=$(basename "$case" .toml)
-    out=out/study/$name.h5
-    [[ -f $out || -f out/study/$name.failed ]] && continue   # complete, or failed (see its log)
-    pending=1
-    resume=(--force)   # no checkpoint yet: start again (replaces a stray .partial)
-    [[ -f $out.ckpt ]] && resume=(--resume)
-    echo "== $(date -u +%FT%TZ) $name ${resume[*]}"
-    nice -n 19 out/study/tumbler run "$case" --out "$out" "${resume[@]}" --until-settled \
-      --stop-after "$chunk" --quiet >>"out/study/$name.log" 2>&1 ||
-      { echo "   $name failed: see out/study/$name.log"; touch "out/study/$name.failed"; }
+cases=(cases/study/*.toml)
+# Worker w takes cases w, w + JOBS, ...: each loops over its share until all of it is done.
+worker() {
+  local w=$1
+  while :; do
+    local pending=0
+    for ((k = w; k < ${#cases[@]}; k += jobs)); do
+      local case=${cases[k]}
+      local name
+      name=$(basename "$case" .toml)
+      local out=out/study/$name.h5
+      [[ -f $out || -f out/study/$name.failed ]] && continue   # complete, or failed (see its log)
+      pending=1
+      local resume=(--force)   # no checkpoint yet: start again (replaces a stray .partial)
+      [[ -f $out.ckpt ]] && resume=(--resume)
+      echo "== $(date -u +%FT%TZ) $name ${resume[*]}"
+      nice -n 19 out/study/tumbler run "$case" --out "$out" "${resume[@]}" --until-settled \
+        --stop-after "$chunk" --quiet >>"out/study/$name.log" 2>&1 ||
+        { echo "   $name failed: see out/study/$name.log"; touch "out/study/$name.failed"; }
+    done
+    [[ $pending == 0 ]] && return 0
   done
-  [[ $pending == 0 ]] && break
-done
+}
+for ((w = 0; w < jobs; ++w)); do worker "$w" & done
+wait
 echo "study complete"
