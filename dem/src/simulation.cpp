@@ -248,23 +248,29 @@ void Simulation::run(std::uint64_t steps) {
   steps_ += steps;
 }
 
+namespace {
+// Half a velocity Verlet kick of free particle i (fixed particles keep their prescribed motion).
+inline void half_kick(Particles& p, std::size_t i, double h, const Vec3& g) {
+  const double im = p.inv_mass[i];
+  if (im == 0.0) return;
+  p.vx[i] += h * (p.fx[i] * im + g.x);
+  p.vy[i] += h * (p.fy[i] * im + g.y);
+  p.vz[i] += h * (p.fz[i] * im + g.z);
+  const double ii = p.inv_inertia[i];
+  p.wx[i] += h * p.tx[i] * ii;
+  p.wy[i] += h * p.ty[i] * ii;
+  p.wz[i] += h * p.tz[i] * ii;
+}
+}  // namespace
+
 bool Simulation::kick_drift(std::size_t b, std::size_t e, double h, double dt, double fc, double fs,
                             double limit2) {
   const Vec3 g = s_.gravity;
   const bool rotating = fixed_omega_ != 0.0;
   bool moved = false;
   for (std::size_t i = b; i < e; ++i) {
-    const double im = p_.inv_mass[i];
-    if (im != 0.0) {  // fixed particles keep their prescribed velocity
-      p_.vx[i] += h * (p_.fx[i] * im + g.x);
-      p_.vy[i] += h * (p_.fy[i] * im + g.y);
-      p_.vz[i] += h * (p_.fz[i] * im + g.z);
-      const double ii = p_.inv_inertia[i];
-      p_.wx[i] += h * p_.tx[i] * ii;
-      p_.wy[i] += h * p_.ty[i] * ii;
-      p_.wz[i] += h * p_.tz[i] * ii;
-    }
-    if (rotating && im == 0.0) {
+    half_kick(p_, i, h, g);
+    if (rotating && p_.fixed(i)) {
       place_fixed_one(i, fc, fs);
     } else {
       p_.x[i] += dt * p_.vx[i];
@@ -280,17 +286,7 @@ bool Simulation::kick_drift(std::size_t b, std::size_t e, double h, double dt, d
 void Simulation::reduce_and_kick(std::size_t b, std::size_t e, double h) {
   reduce_forces(b, e);
   const Vec3 g = s_.gravity;
-  for (std::size_t i = b; i < e; ++i) {
-    const double im = p_.inv_mass[i];
-    if (im == 0.0) continue;
-    p_.vx[i] += h * (p_.fx[i] * im + g.x);
-    p_.vy[i] += h * (p_.fy[i] * im + g.y);
-    p_.vz[i] += h * (p_.fz[i] * im + g.z);
-    const double ii = p_.inv_inertia[i];
-    p_.wx[i] += h * p_.tx[i] * ii;
-    p_.wy[i] += h * p_.ty[i] * ii;
-    p_.wz[i] += h * p_.tz[i] * ii;
-  }
+  for (std::size_t i = b; i < e; ++i) half_kick(p_, i, h, g);
 }
 
 double Simulation::potential_energy() const {
