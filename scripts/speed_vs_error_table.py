@@ -133,10 +133,12 @@ set output '%s'
 set logscale x
 set xlabel 'cost: steps per simulated second'
 set ylabel '|difference from the paper settings| / seed-to-seed SD'
-set key outside right
+set yrange [-0.5:*]
+set key top right
 set grid
-plot %s, '%s' using 1:(0):4 with labels offset 0,-1 notitle, 1 with lines dt 2 lc 'gray' title '1 SD'
-""" % (png_out, cols, data)
+set xrange [1.5e4:7e5]
+plot %s, '%s' using 1:(-0.25):%d with labels font ',8' notitle, 1 with lines dt 2 lc 'gray' title '1 SD'
+""" % (png_out, cols, data, len(OBSERVABLES) + 2)
     subprocess.run(["gnuplot"], input=script.encode(), check=True)
     os.remove(data)
 
