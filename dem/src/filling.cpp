@@ -36,15 +36,24 @@ Particles fill_loose_bed(const Case& c, std::uint64_t seed) {
   const std::size_t small_blocks = (n.small + k * k * k - 1) / static_cast<std::size_t>(k * k * k);
 
   // Blocks entirely inside the sphere, lowest first (ties broken by position for determinism).
+  // First by the block's circumscribed sphere; if that leaves too few (high fills), by its
+  // farthest corner, which admits the blocks along the wall as well (so the beds of lower fills
+  // are the same as before this second test existed).
   std::vector<Vec3> blocks;
-  const double reach = c.radius - 0.5 * std::sqrt(3.0) * block - 0.01 * c.radius;
   const int m = static_cast<int>(std::ceil(c.radius / block));
-  for (int i = -m; i <= m; ++i)
-    for (int j = -m; j <= m; ++j)
-      for (int l = -m; l <= m; ++l) {
-        const Vec3 b{i * block, j * block, l * block};
-        if (norm(b) <= reach) blocks.push_back(b);
-      }
+  const auto collect = [&](bool by_corner) {
+    blocks.clear();
+    const double reach = by_corner ? 0.99 * c.radius : c.radius - 0.5 * std::sqrt(3.0) * block - 0.01 * c.radius;
+    for (int i = -m; i <= m; ++i)
+      for (int j = -m; j <= m; ++j)
+        for (int l = -m; l <= m; ++l) {
+          const Vec3 b{i * block, j * block, l * block};
+          const Vec3 corner{std::fabs(b.x) + 0.5 * block, std::fabs(b.y) + 0.5 * block, std::fabs(b.z) + 0.5 * block};
+          if ((by_corner ? norm(corner) : norm(b)) <= reach) blocks.push_back(b);
+        }
+  };
+  collect(false);
+  if (blocks.size() < n.large + small_blocks) collect(true);
   std::sort(blocks.begin(), blocks.end(), [](const Vec3& a, const Vec3& b) {
     if (a.z != b.z) return a.z < b.z;
     if (a.y != b.y) return a.y < b.y;
