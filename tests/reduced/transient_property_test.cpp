@@ -98,6 +98,11 @@ RC_GTEST_PROP(Transient, IndexStaysWithinPerfectSegregationBounds, ()) {
   RC_ASSERT(r.index_max <= perfect_segregation_index(c.bed, c.phi));
   RC_ASSERT(r.index_min >= -perfect_segregation_index(c.bed, 1.0 - c.phi));
   RC_ASSERT(r.max_volume_error < 1e-10);
-  RC_ASSERT(r.c_min >= -1e-12);
-  RC_ASSERT(r.c_max <= 1.0 + 1e-12);
+  // The semi-discrete scheme keeps c in [0, 1] exactly (an M-matrix); the time integrator only
+  // to its tolerance: CVODE holds the local error estimate to abs_tol = 1e-12 in a weighted RMS
+  // norm, so a single component can overshoot by a small multiple of it (seed
+  // 5529795851738647651 gave c_min = -1.08e-12). Bound: 10 abs_tol. The injected faults move c
+  // out of [0, 1] by O(1).
+  RC_ASSERT(r.c_min >= -1e-11);
+  RC_ASSERT(r.c_max <= 1.0 + 1e-11);
 }
