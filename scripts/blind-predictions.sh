@@ -35,7 +35,7 @@ for csv in "$dir"/*_drift_early.csv; do
   radius=$(sed -n 's/^radius_m = \([0-9.]*\).*/\1/p' "$case_file")
   [[ -n $fill && -n $t && -n $radius ]] || { echo "skip $run: no fill/time/radius yet"; continue; }
   # The early window is closed once the run is well past its end (6 s + a few pass periods).
-  awk -v t="$t" 'BEGIN { exit !(t >= 12) }' || { echo "skip $run: at t = $t s the early window may still be open"; continue; }
+  awk -v t="$t" 'BEGIN { exit !(t >= 10) }' || { echo "skip $run: at t = $t s the early window may still be open"; continue; }
   passes=$(awk -F, 'NR == 1 { for (k = 1; k <= NF; ++k) col[$k] = k; next }
                     { n += $col["n_small"] + $col["n_large"] } END { print n }' "$csv")
   json=$("$tumbler" predict --drift "$csv" --radius "$radius" --fill "$fill" --large-fraction 0.5 \
