@@ -70,6 +70,7 @@ void add_run_command(CLI::App& root) {
     if (o->output.empty()) o->output = std::filesystem::path(o->case_path).stem().string() + ".h5";
     o->pictures = !*no_pictures;
     o->progress = !*quiet;
+    std::cout << std::unitbuf;  // a killed run keeps every line it wrote (logs are read by scripts)
     const auto s = dem::run_case(*o, std::cout);
     if (s.completed) print_summary(s, *o);
   });

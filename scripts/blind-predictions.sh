@@ -29,7 +29,8 @@ for csv in "$dir"/*_drift_early.csv; do
   run=$(basename "$csv" _drift_early.csv)
   grep -q "^| $run |" "$record" && continue
   log=$dir/$run.log
-  fill=$(sed -n 's/^achieved bulk fill from the settled free surface: \([0-9.]*\).*/\1/p' "$log" | tail -1)
+  # The achieved fill from the run file (a killed run may not have flushed its log).
+  fill=$(h5dump -a /achieved_fill "$dir/$run.h5.partial" 2>/dev/null | sed -n 's/^ *(0): *\([0-9.]*\).*/\1/p')
   t=$(sed -n 's/.*at t = \([0-9.]*\) s; resume with --resume/\1/p' "$log" | tail -1)
   case_file=cases/study/$run.toml
   radius=$(sed -n 's/^radius_m = \([0-9.]*\).*/\1/p' "$case_file")
