@@ -38,6 +38,17 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+// The start of every gnuplot script here: a PNG terminal of the given size, output, title, axes.
+void write_script_head(std::ostream& g, const std::string& png, const std::string& title,
+                       const std::string& xlabel, const std::string& ylabel, const char* size) {
+  g << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+    << "  set terminal pngcairo size " << size << " noenhanced font 'Sans,11'\n"
+    << "} else {\n  set terminal png size " << size << " noenhanced\n}\n"
+    << "set output " << quoted(png) << "\n"
+    << "set title " << quoted(title) << "\n"
+    << "set xlabel " << quoted(xlabel) << "\nset ylabel " << quoted(ylabel) << "\n";
+}
+
 std::string hex(const Rgb& c) {
   char buf[8];
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
@@ -100,13 +111,8 @@ void plot(const std::string& path, const std::string& title, const std::string& 
   }
   {
     std::ofstream g(script);
-    g << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-         "  set terminal pngcairo size 900,600 noenhanced font 'Sans,11'\n"
-         "} else {\n  set terminal png size 900,600 noenhanced\n}\n"
-      << "set output " << quoted(png) << "\n"
-      << "set title " << quoted(title) << "\n"
-      << "set xlabel " << quoted(xlabel) << "\nset ylabel " << quoted(ylabel) << "\n"
-      << "set grid\nset key top right\n" << extra << "plot ";
+    write_script_head(g, png, title, xlabel, ylabel, "900,600");
+    g << "set grid\nset key top right\n" << extra << "plot ";
     for (std::size_t k = 0; k < curves.size(); ++k) {
       g << (k ? ", " : "") << quoted(data) << " using 1:" << k + 2 << " with lines lw 2";
       if (k < colours.size()) g << " lc rgb " << quoted(hex(colours[k]));
@@ -164,13 +170,8 @@ void plot_paths_png(const std::string& path, const std::string& title, const std
   }
   {
     std::ofstream g(script);
-    g << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-         "  set terminal pngcairo size 900,700 noenhanced font 'Sans,11'\n"
-         "} else {\n  set terminal png size 900,700 noenhanced\n}\n"
-      << "set output " << quoted(png) << "\n"
-      << "set title " << quoted(title) << "\n"
-      << "set xlabel " << quoted(xlabel) << "\nset ylabel " << quoted(ylabel) << "\n"
-      << "set grid\nset key outside right top\n" << (equal_axes ? "set size ratio -1\n" : "")
+    write_script_head(g, png, title, xlabel, ylabel, "900,700");
+    g << "set grid\nset key outside right top\n" << (equal_axes ? "set size ratio -1\n" : "")
       << (log_x ? "set logscale x\n" : "") << "plot ";
     for (std::size_t k = 0; k < items.size(); ++k) g << (k ? ", " : "") << items[k];
     g << "\nset output\n";
