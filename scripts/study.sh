@@ -12,6 +12,11 @@ cd "$(dirname "$0")/.."
 chunk=${1:-1200}
 jobs=${2:-1}
 mkdir -p out/study
+# Background priority that holds: with autogroup scheduling (Linux's default on a desktop
+# kernel, and on ours) `nice` acts only within the session's group, and a study started from
+# its own session would get as much CPU as a benchmark (measured: 2-thread bench 3.6e6
+# particle-steps/s beside the study at group nice 0, 1.4e7 at group nice 19). Lower the group.
+echo 19 >/proc/self/autogroup 2>/dev/null || true
 # A private copy of the binary: a rebuild in the work tree never swaps it under a running study.
 cp build/release/app/tumbler out/study/tumbler
 cases=(cases/study/*.toml)
