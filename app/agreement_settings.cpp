@@ -97,6 +97,8 @@ AgreementSettings read_agreement_settings(const std::string& path) {
   must_equal(path, "[dem] pattern_threshold", s.pattern_threshold, dem::kPatternThreshold);
   s.t_half_smoothing_s = r.number("dem", "t_half_smoothing_s", 0, 100);
   s.max_time_s = r.number("dem", "max_time_s", 0, 1e5, true);
+  s.uncertainty_samples = static_cast<int>(r.number("uncertainty", "samples", 2, 10000));
+  s.uncertainty_seed = static_cast<int>(r.number("uncertainty", "seed", 0, 1e9));
   s.di_tolerance = r.number("agreement", "di_tolerance", 0, 1, true);
   s.ratio_tolerance = r.number("agreement", "ratio_tolerance", 1, 100);
   return s;

@@ -20,6 +20,9 @@ struct AgreementSettings {
   double settled_window_s = 50.0, pattern_threshold = 0.05, t_half_smoothing_s = 2.0,
          max_time_s = 300.0;
   double di_tolerance = 0.1, ratio_tolerance = 2.0;
+  // The drift tables' sampling error carried into the prediction (reduced/uncertainty.hpp).
+  int uncertainty_samples = 64;
+  int uncertainty_seed = 1;
 };
 
 AgreementSettings read_agreement_settings(const std::string& path);

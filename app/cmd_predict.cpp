@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -19,6 +20,7 @@
 #include "reduced/output.hpp"
 #include "reduced/parallel.hpp"
 #include "reduced/prediction.hpp"
+#include "reduced/uncertainty.hpp"
 #include "verify/reduced_cases.hpp"
 #include "verify_reduced.hpp"
 
@@ -79,7 +81,18 @@ std::string json_number(double v) {
   return b;
 }
 
-void print_json(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m) {
+std::string spread_json(const reduced::PredictionSpread* u) {
+  if (!u) return "null";
+  std::ostringstream o;
+  o << "{\"samples\": " << u->samples << ", \"failed\": " << u->failed << ", \"I_inf_mean\": " << json_number(u->index_mean)
+    << ", \"I_inf_sd\": " << json_number(u->index_sd) << ", \"t_half_mean\": " << json_number(u->t_half_mean)
+    << ", \"t_half_sd\": " << json_number(u->t_half_sd) << ", \"patterns\": {\"SLS\": " << u->sls << ", \"LSL\": " << u->lsl
+    << ", \"none\": " << u->none << ", \"multi-band\": " << u->other << "}}";
+  return o.str();
+}
+
+void print_json(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m,
+                const reduced::PredictionSpread* u) {
   const auto& s = p.transient.stats;
   out << "{\n  \"pattern\": \"" << reduced::to_string(p.pattern) << "\",\n"
       << "  \"I_inf\": " << json_number(p.index_final) << ",\n"
@@ -96,13 +109,15 @@ void print_json(std::ostream& out, const reduced::Prediction& p, const ModelOpti
       << "  \"cells\": " << m.solver.cells << ", \"rel_tol\": " << json_number(m.solver.rel_tol)
       << ", \"abs_tol\": " << json_number(m.solver.abs_tol) << ",\n"
       << "  \"wall_seconds\": " << json_number(p.wall_seconds) << ",\n"
+      << "  \"uncertainty\": " << spread_json(u) << ",\n"
       << "  \"solver\": {\"steps\": " << s.steps << ", \"rhs_evals\": " << s.rhs_evals
       << ", \"jac_evals\": " << s.jac_evals << ", \"lin_setups\": " << s.lin_setups
       << ", \"newton_iters\": " << s.nonlin_iters << ", \"newton_conv_fails\": "
       << s.nonlin_conv_fails << ", \"err_test_fails\": " << s.err_test_fails << "}\n}\n";
 }
 
-void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m) {
+void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m,
+                   const reduced::PredictionSpread* u) {
   char b[600];
   std::snprintf(b, sizeof b,
                 "reduced model: R = %.4g m, f = %.3g, φ = %.3g, source %s\n"
@@ -125,6 +140,14 @@ void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelO
     out << "  analytic steady state unavailable: " << p.steady_analytic_failure << "\n";
   out << "  solver statistics    " << reduced::to_string(p.transient.stats) << "\n"
       << "  half-time pass       " << reduced::to_string(p.transient.half_time_stats) << "\n";
+  if (u) {
+    std::snprintf(b, sizeof b,
+                  "  drift sampling error I_inf %.4f ± %.4f, t_half %.4g ± %.2g s over %d resampled tables "
+                  "(%d failed); patterns SLS %d, LSL %d, none %d, multi-band %d\n",
+                  u->index_mean, u->index_sd, u->t_half_mean, u->t_half_sd, u->samples, u->failed, u->sls, u->lsl,
+                  u->none, u->other);
+    out << b;
+  }
 }
 
 }  // namespace
@@ -134,6 +157,7 @@ void add_predict_command(CLI::App& root) {
     ModelOptions model;
     bool json = false;
     std::string output, plots;
+    int uncertainty = 0;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = root.add_subcommand("predict",
@@ -143,13 +167,22 @@ void add_predict_command(CLI::App& root) {
   cmd->add_flag("--json", o->json, "print pattern, I_inf, I_steady_analytic, t_half as JSON");
   cmd->add_option("--output", o->output, "write c(x,t) and I(t) to this HDF5 file");
   cmd->add_option("--plots", o->plots, "write <prefix>_profiles.png and <prefix>_index.png");
+  cmd->add_option("--uncertainty", o->uncertainty,
+                  "also resample the drift table N times within its sampling error (its pass counts) "
+                  "and report the spread of I_inf, t_half and the pattern")
+      ->check(CLI::Range(2, 10000))->needs("--drift");
   cmd->callback([o] {
     const auto& m = o->model;
     const reduced::Bed bed = reduced::make_bed(m.radius, m.fill);
     const reduced::Transport t = transport_for(m, bed);
     const reduced::Prediction p = reduced::predict(bed, t, m.large_fraction, m.solver);
-    if (o->json) print_json(std::cout, p, m);
-    else print_summary(std::cout, p, m);
+    std::optional<reduced::PredictionSpread> u;
+    if (o->uncertainty > 0) {
+      const reduced::DriftTable table = reduced::read_drift_table(m.drift, m.drift_group);
+      u = reduced::predict_spread(bed, table, m.large_fraction, m.solver, o->uncertainty, 1);
+    }
+    if (o->json) print_json(std::cout, p, m, u ? &*u : nullptr);
+    else print_summary(std::cout, p, m, u ? &*u : nullptr);
     if (!o->output.empty()) {
       reduced::Attributes extra = {{"source", m.drift.empty() ? "closure" : m.drift},
                                    {"cells", std::to_string(m.solver.cells)},

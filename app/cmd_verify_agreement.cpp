@@ -96,12 +96,21 @@ std::string row_for(const std::string& file, const AgreementSettings& s) {
   if (d.settled.settled) o << num("%+.3f", d.settled.i_inf) << " ± " << num("%.3f", d.settled.i_inf_error) << " (" << d.pattern << ")";
   else o << "not settled (I " << num("%+.3f", d.settled.i_inf) << ", trend " << num("%+.3f", d.trend_per_100s) << "/100 s)";
   auto pred = [](const WindowPrediction& w) {
-    return w.ok ? reduced::to_string(w.prediction.pattern) + " " + num("%+.3f", w.prediction.index_final) : "— (" + w.error + ")";
+    if (!w.ok) return "— (" + w.error + ")";
+    std::string t = reduced::to_string(w.prediction.pattern) + " " + num("%+.3f", w.prediction.index_final);
+    if (w.spread.samples > 1) t += " ± " + num("%.3f", w.spread.index_sd);
+    return t;
   };
   auto agree = [](const Comparison& c) { return c.available ? (c.pattern_agrees ? "yes" : "no") : "—"; };
+  auto d_index = [](const Comparison& c) {
+    return c.available ? num("%+.3f", c.d_index) + " ± " + num("%.3f", c.d_index_error) : std::string("—");
+  };
+  auto ratio = [](const Comparison& c) {
+    if (!c.available) return std::string("—");
+    return num("%.2g", c.half_time_ratio) + (std::isfinite(c.half_time_ratio_error) ? " ± " + num("%.1g", c.half_time_ratio_error) : "");
+  };
   o << " | " << pred(e) << " | " << pred(l) << " | " << pred(whole) << " | " << agree(ce) << " / " << agree(cl) << " | "
-    << (ce.available ? num("%+.3f", ce.d_index) : "—") << " / " << (cl.available ? num("%+.3f", cl.d_index) : "—") << " | "
-    << (ce.available ? num("%.2g", ce.half_time_ratio) : "—") << " / " << (cl.available ? num("%.2g", cl.half_time_ratio) : "—") << " |\n";
+    << d_index(ce) << " / " << d_index(cl) << " | " << ratio(ce) << " / " << ratio(cl) << " |\n";
   return o.str();
 }
 
@@ -168,7 +177,7 @@ void add_verify_agreement(CLI::App& verify_cmd) {
       }
     }
     for (const auto& f : running) t << "| " << fs::path(f).filename().string() << " | runs in progress | | | | | | | | | | |\n";
-    t << "\nSettings: " << s.source << "; ΔI = I_pred - I_inf(DEM) (± the DEM's block-mean error); ratio = t_half(pred)/t_half(DEM); \"whole run\" is the prediction from /drift (all entries), shown for information only.\n";
+    t << "\nSettings: " << s.source << "; predictions ± their spread over the drift tables resampled within their sampling error (" << s.uncertainty_samples << " samples); ΔI = I_pred - I_inf(DEM) ± the DEM's block-mean error and that spread in quadrature; ratio = t_half(pred)/t_half(DEM) ± the prediction's spread; \"whole run\" is the prediction from /drift (all entries), shown for information only.\n";
     std::cout << t.str();
     if (!o->output.empty()) reduced::write_text_atomically(o->output, t.str());
   });

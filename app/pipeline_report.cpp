@@ -154,12 +154,23 @@ std::string write_pipeline_report(const std::string& dir, const PipelineResult& 
       continue;
     }
     const auto& p = w->prediction;
-    md << "| " << w->label << " | " << reduced::to_string(p.pattern) << " | " << f("%+.4f", p.index_final) << " | "
-       << f("%.4g", p.t_half) << " | " << (p.transient.steady ? "yes" : "no") << " | "
+    const bool spread = w->spread.samples > 1;
+    md << "| " << w->label << " | " << reduced::to_string(p.pattern) << " | " << f("%+.4f", p.index_final)
+       << (spread ? " ± " + f("%.4f", w->spread.index_sd) : "") << " | " << f("%.4g", p.t_half)
+       << (spread ? " ± " + f("%.2g", w->spread.t_half_sd) : "") << " | " << (p.transient.steady ? "yes" : "no") << " | "
        << (cmp->available ? (cmp->pattern_agrees ? "agrees" : "differs") : "DEM not settled") << " | "
        << (cmp->available ? f("%+.3f", cmp->d_index) + " ± " + f("%.3f", cmp->d_index_error) : "") << " | "
        << (cmp->available ? f("%.3g", cmp->half_time_ratio) : "") << " |\n";
   }
+  md << "\n± on the predictions: their spread over " << s.uncertainty_samples
+     << " drift tables resampled within the measured sampling error (reduced/uncertainty.hpp); ΔI combines it with the DEM's I_inf error.";
+  for (const WindowPrediction* w : {&r.early, &r.late})
+    if (w->ok && w->spread.samples > 1)
+      md << " " << w->label << ": patterns over the resamples SLS " << w->spread.sls << ", LSL " << w->spread.lsl
+         << ", none " << w->spread.none << ", other " << w->spread.other << (w->spread.failed ? ", failed " + std::to_string(w->spread.failed) : "") << ".";
+    else if (w->ok)
+      md << " " << w->label << ": no spread (" << w->spread_error << ").";
+  md << "\n";
   md << "\n![I(t): DEM and predictions](index.png)\n\n";
   for (const WindowPrediction* w : {&r.early, &r.late})
     if (w->ok) {

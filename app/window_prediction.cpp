@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <exception>
 
 #include "dem/run_file.hpp"
@@ -66,6 +67,12 @@ WindowPrediction predict_window(const DemResult& dem, const std::string& group, 
     ps.abs_tol = s.abs_tol;
     w.prediction = reduced::predict(bed, tr, dem.large_share(), ps);
     w.ok = true;
+    try {
+      w.spread = reduced::predict_spread(bed, table, dem.large_share(), ps, s.uncertainty_samples,
+                                         static_cast<std::uint64_t>(s.uncertainty_seed));
+    } catch (const std::exception& e) {
+      w.spread_error = e.what();
+    }
   } catch (const std::exception& e) {
     w.error = std::string("reduced prediction failed: ") + e.what();
   }
@@ -78,8 +85,11 @@ Comparison compare(const DemResult& dem, const WindowPrediction& w) {
   c.available = true;
   c.pattern_agrees = reduced::to_string(w.prediction.pattern) == dem.pattern;
   c.d_index = w.prediction.index_final - dem.settled.i_inf;
-  c.d_index_error = dem.settled.i_inf_error;
+  const double pred_sd = w.spread.samples > 1 ? w.spread.index_sd : 0.0;
+  c.d_index_error = std::hypot(dem.settled.i_inf_error, pred_sd);
   c.half_time_ratio = w.prediction.t_half / dem.t_half;
+  // The DEM's t_half (first crossing of a running mean) carries no error estimate of its own.
+  c.half_time_ratio_error = w.spread.samples > 1 ? c.half_time_ratio * w.spread.t_half_sd / w.prediction.t_half : NAN;
   return c;
 }
 

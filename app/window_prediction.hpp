@@ -9,6 +9,7 @@
 #include "agreement_settings.hpp"
 #include "dem_result.hpp"
 #include "reduced/prediction.hpp"
+#include "reduced/uncertainty.hpp"
 
 namespace app {
 
@@ -20,6 +21,10 @@ struct WindowPrediction {
   bool ok = false;               // a prediction was made
   std::string error;             // why not (missing table, too few rows, solver failure)
   reduced::Prediction prediction;
+  // The prediction's spread over the drift table resampled within its sampling error
+  // (samples = 0 when not computed; spread_error says why).
+  reduced::PredictionSpread spread;
+  std::string spread_error;
 };
 
 WindowPrediction predict_window(const DemResult& dem, const std::string& group,
@@ -28,8 +33,9 @@ WindowPrediction predict_window(const DemResult& dem, const std::string& group,
 struct Comparison {
   bool available = false;        // DEM settled and a prediction exists
   bool pattern_agrees = false;
-  double d_index = NAN, d_index_error = NAN;  // I_pred - I_inf(DEM) and the DEM's error
-  double half_time_ratio = NAN;  // t_half(pred) / t_half(DEM)
+  // I_pred - I_inf(DEM); its error combines the DEM's I_inf error and the prediction's spread
+  double d_index = NAN, d_index_error = NAN;
+  double half_time_ratio = NAN, half_time_ratio_error = NAN;  // t_half(pred) / t_half(DEM)
 };
 Comparison compare(const DemResult& dem, const WindowPrediction& w);
 

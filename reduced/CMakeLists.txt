@@ -13,6 +13,7 @@ add_library(reduced
   src/transient.cpp
   src/pattern.cpp
   src/prediction.cpp
+  src/uncertainty.cpp
   src/output.cpp
   src/plot.cpp
 )

@@ -50,12 +50,16 @@ TEST(AgreementSettings, ShippedFileReadsBack) {
   EXPECT_DOUBLE_EQ(s.early_to_s, 6.0);
   EXPECT_DOUBLE_EQ(s.late_from_turns, 3.0);
   EXPECT_DOUBLE_EQ(s.t_half_smoothing_s, 2.0);
+  EXPECT_EQ(s.uncertainty_samples, 64);
+  EXPECT_EQ(s.uncertainty_seed, 1);
 }
 
 TEST(AgreementSettings, BadValuesNameKeyValueAndRange) {
   const std::string base = shipped();
   std::string e = error_of(replaced(base, "cells = 200", "cells = 3"));
   EXPECT_NE(e.find("[reduced] cells = 3 is out of range: allowed [10, 5000]"), std::string::npos) << e;
+  e = error_of(replaced(base, "samples = 64", "samples = 1"));
+  EXPECT_NE(e.find("[uncertainty] samples = 1 is out of range: allowed [2, 10000]"), std::string::npos) << e;
   e = error_of(replaced(base, "fill = \"achieved\"", "fill = \"nominal\""));
   EXPECT_NE(e.find("[reduced] fill = \"nominal\" is not allowed"), std::string::npos) << e;
   e = error_of(replaced(base, "rel_tol = 1e-6\n", ""));

@@ -6,6 +6,7 @@ tumbler_gtest(reduced_steady_state_test SOURCES steady_state_test.cpp LIBS reduc
 tumbler_gtest(reduced_transient_property_test SOURCES transient_property_test.cpp LIBS reduced
   LABEL fast TIMEOUT 300)
 tumbler_gtest(reduced_closure_pattern_test SOURCES closure_pattern_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
+tumbler_gtest(reduced_uncertainty_test SOURCES uncertainty_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
 
 if(TARGET tumbler)
   # Every verification case on its own, and each case under each injected fault: it must fail.
