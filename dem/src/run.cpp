@@ -375,9 +375,9 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   sum.surface_speed = mean_after("surface_speed_m_s");
   sum.corotation = mean_after("wall_corotation");
   sum.bed_corotation = mean_after("bed_corotation");
-  // Slip: the bed below the flowing layer turns markedly slower than the wall. Slumping: the surface
-  // speed drops below a fifth of its mean in more than a tenth of the samples.
-  sum.slipping = sum.bed_corotation < 0.8;
+  // Slip: the layer at the wall turns at less than half the wall's rate (bed_slips). Slumping: the
+  // surface speed drops below a fifth of its mean in more than a tenth of the samples.
+  sum.slipping = bed_slips(sum.corotation);
   int low = 0, n_flow = 0;
   for (std::size_t k = 0; k < t.size(); ++k)
     if (t[k] >= t_flow) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <tuple>
 
 #include "dem/analysis.hpp"
 #include "dem/filling.hpp"
@@ -153,6 +154,25 @@ TEST(Corotation, SolidBodyRotationReadsOneAndAHalfSpeedBedReadsAHalf) {
     ASSERT_TRUE(fs.valid);
     EXPECT_NEAR(dem::bed_corotation(p, fs, R, 0.004, omega), share, 1e-12);
     EXPECT_NEAR(dem::wall_corotation(p, fs, R, 0.004, omega), share, 1e-12);
+  }
+}
+
+TEST(Corotation, SlipFlagReadsTheOuterLayerNotTheBed) {
+  // A bed turning with the wall at its outer layer but creeping inside (the measured smooth and
+  // rough walls: bed 0.76) does not slip; one whose outer layer turns at 0.4 of the wall's rate
+  // does, whatever the inside does.
+  const double R = 0.035, omega = 1.5708, d = 0.003, layer = 0.004;
+  for (const auto& [outer, inner, slips] : {std::tuple{0.9, 0.76, false}, std::tuple{0.6, 0.76, false},
+                                             std::tuple{0.4, 0.76, true}, std::tuple{0.4, 1.0, true}}) {
+    auto p = perfect_bands(R, 0.3, 0.5, d, false);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double share = norm(p.position(i)) >= R - layer ? outer : inner;  // the outer layer
+      p.set_velocity(i, cross(Vec3{share * omega, 0.0, 0.0}, p.position(i)));
+    }
+    const auto fs = dem::fit_free_surface(p, R);
+    const double w = dem::wall_corotation(p, fs, R, layer, omega);
+    EXPECT_NEAR(w, outer, 1e-12);
+    EXPECT_EQ(dem::bed_slips(w), slips) << "outer " << outer << " inner " << inner;
   }
 }
 

@@ -57,4 +57,12 @@ double wall_corotation(const Particles& p, const FreeSurface& s, double R, doubl
 // when the bed as a whole slips (the paper's excluded cases).
 double bed_corotation(const Particles& p, const FreeSurface& s, double R, double layer, double omega);
 
+// The paper's excluded "slip of the particle bed with respect to the tumbler": the outer layer
+// (wall_corotation) turns at less than half the wall's rate, so contacts with the wall mostly
+// slide. Measured at R = 3.5 cm with continuous flow: 0.91 against a rough (interlocking) wall,
+// 0.79 against the smooth one; the bed value (0.76 for both) measures creep below the flowing
+// layer, not slip, and is not used (docs/tumbler-scene.md).
+inline constexpr double kSlipThreshold = 0.5;
+inline bool bed_slips(double wall_corotation) { return wall_corotation < kSlipThreshold; }
+
 }  // namespace dem
