@@ -7,6 +7,7 @@ add_executable(tumbler
   cmd_verify.cpp
   cmd_predict.cpp
   cmd_bench.cpp
+  cmd_compare_lammps.cpp
   # the DEM -> reduced pipeline and the agreement study (docs/agreement.md)
   agreement_settings.cpp
   dem_result.cpp

@@ -15,6 +15,7 @@ void add_verify_command(CLI::App& root);
 void add_predict_command(CLI::App& root);   // reduced model (app/cmd_predict.cpp)
 void add_phase_command(CLI::App& root);     // reduced model phase diagram (app/cmd_predict.cpp)
 void add_bench_command(CLI::App& root);     // DEM throughput (app/cmd_bench.cpp)
+void add_compare_lammps_command(CLI::App& root);  // physics beside LAMMPS (app/cmd_compare_lammps.cpp)
 void add_pipeline_command(CLI::App& root);  // DEM -> reduced -> report (app/cmd_pipeline.cpp)
 void add_verify_agreement(CLI::App& verify_cmd);  // app/cmd_verify_agreement.cpp
 }  // namespace app

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   app::add_predict_command(root);
   app::add_phase_command(root);
   app::add_bench_command(root);
+  app::add_compare_lammps_command(root);
   app::add_pipeline_command(root);
   try {
     root.parse(argc, argv);

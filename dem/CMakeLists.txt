@@ -14,6 +14,9 @@ add_library(dem
   src/combine.cpp
   src/drift.cpp
   src/bench.cpp
+  src/lammps_dump.cpp
+  src/observables.cpp
+  src/compare_lammps.cpp
   # I/O: case files, provenance, run file, pictures
   src/case_reader.cpp
   src/case_file.cpp

@@ -147,7 +147,9 @@ double rss_bytes() {
   return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
-Case scaled_case(int threads) {
+}  // namespace
+
+Case scaled_bench_case(int threads) {
   Case c;  // the defaults are the shared scaled scene; spelled out here for the reader
   c.name = "bench";
   c.radius = 0.035;
@@ -168,6 +170,8 @@ Case scaled_case(int threads) {
   return c;
 }
 
+namespace {
+
 std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char buf[256];
   std::snprintf(buf, sizeof buf, f, a, b, c);
@@ -182,7 +186,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   BenchResult r;
   r.options = o;
   const auto t_setup = Clock::now();
-  Case c = scaled_case(o.threads);
+  Case c = scaled_bench_case(o.threads);
   Particles bed;
   double rss0 = 0;
   std::string desc;

@@ -69,6 +69,11 @@ struct BenchResult {
   double setup_seconds = 0;
 };
 
+// The case of the scaled scenes (the shared scaled tumbler, smooth wall) on `threads` threads:
+// what `tumbler bench --scene scaled-smooth` and `tumbler compare-lammps` run.
+struct Case;
+Case scaled_bench_case(int threads);
+
 // Default location of the shared settled bed, relative to the repository root.
 std::string default_bed_data(const std::string& repo_root);
 
