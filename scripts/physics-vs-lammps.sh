@@ -59,7 +59,7 @@ mkdir -p "$scratch"
 echo "# physics-vs-lammps: $(date -u +%Y-%m-%dT%H:%M:%SZ), $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores," \
      "revision $(git -C "$here" describe --always --dirty --abbrev=12)"
 echo "# scratch $scratch; $duration s = $nsteps steps, samples every $every s = $dumpevery steps;" \
-     "LAMMPS $(lmp -h | sed -n 's/^Large-scale.* - \(.*\)$/\1/p' | head -1) on $ranks rank(s), ours on $threads thread(s)"
+     "LAMMPS $(lmp -h | sed -n 's/^Large-scale Atomic.Molecular Massively Parallel Simulator - //p' | head -1) on $ranks rank(s), ours on $threads thread(s)"
 
 if ((!skip_lammps)); then
   cp -r "$peers/." "$scratch/"

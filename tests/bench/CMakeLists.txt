@@ -2,3 +2,10 @@ tumbler_gtest(bench_lammps_data_test SOURCES lammps_data_test.cpp LIBS dem LABEL
 target_compile_definitions(bench_lammps_data_test PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 tumbler_gtest(bench_lammps_dump_test SOURCES lammps_dump_test.cpp LIBS dem LABEL fast TIMEOUT 60)
 tumbler_gtest(bench_observables_test SOURCES observables_test.cpp LIBS dem LABEL fast TIMEOUT 60)
+# `tumbler compare-lammps` refuses bad options before any run, naming key, value and range.
+tumbler_cli_test(compare_lammps_bad_blocks ARGS compare-lammps --lammps-dump none.dump --blocks 1 LABEL fast TIMEOUT 30)
+set_tests_properties(compare_lammps_bad_blocks PROPERTIES PASS_REGULAR_EXPRESSION "--blocks = 1: must be in \\[2, 1000\\]")
+tumbler_cli_test(compare_lammps_bad_every ARGS compare-lammps --lammps-dump none.dump --every 0.000003 LABEL fast TIMEOUT 30)
+set_tests_properties(compare_lammps_bad_every PROPERTIES PASS_REGULAR_EXPRESSION "--every = 3e-06: must be a whole number of time steps")
+tumbler_cli_test(compare_lammps_missing_dump ARGS compare-lammps --lammps-dump /nonexistent/physics.dump LABEL fast TIMEOUT 30)
+set_tests_properties(compare_lammps_missing_dump PROPERTIES PASS_REGULAR_EXPRESSION "cannot open the dump '/nonexistent/physics.dump'")
