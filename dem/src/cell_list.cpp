@@ -15,7 +15,13 @@ bool within(const Particles& p, std::size_t i, std::size_t j, double skin) {
 
 void CellList::find_pairs(const Particles& p, double skin, std::vector<Pair>& out,
                           const std::vector<std::uint8_t>* include) {
-  out.clear();
+  bin(p, skin, include);
+  find_part(skin, 0, 1, out);
+  std::sort(out.begin(), out.end());
+}
+
+void CellList::bin(const Particles& p, double skin, const std::vector<std::uint8_t>* include) {
+  counted_ = 0;
   const std::size_t n = p.size();
   if (n < 2) return;
   auto in = [&](std::size_t i) { return include == nullptr || (*include)[i] != 0; };
@@ -32,14 +38,15 @@ void CellList::find_pairs(const Particles& p, double skin, std::vector<Pair>& ou
   }
   // Cells one interaction range wide; the grid is capped near 2N cells so a few far-flung
   // particles cannot blow up memory (wider cells stay correct, only slower).
-  if (!(rmax > 0.0)) return;  // nothing included
+  if (!(rmax > 0.0)) return;  // nothing included (counted_ = 0)
   double width = 2.0 * rmax + skin;
   auto cells_along = [&](double w, int d) {
     return static_cast<std::size_t>(std::floor((hi[d] - lo[d]) / w)) + 1;
   };
   while (cells_along(width, 0) * cells_along(width, 1) * cells_along(width, 2) > 2 * n + 64)
     width *= 1.25;
-  const std::size_t nc[3] = {cells_along(width, 0), cells_along(width, 1), cells_along(width, 2)};
+  for (int d = 0; d < 3; ++d) nc_[d] = cells_along(width, d);
+  const std::size_t* nc = nc_;
   const std::size_t ncell = nc[0] * nc[1] * nc[2];
 
   // Counting sort of particles by cell.
@@ -66,10 +73,37 @@ void CellList::find_pairs(const Particles& p, double skin, std::vector<Pair>& ou
       if (cell_of_[i] != UINT32_MAX) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  for (std::size_t cz = 0; cz < nc[2]; ++cz)
-    for (std::size_t cy = 0; cy < nc[1]; ++cy)
-      for (std::size_t cx = 0; cx < nc[0]; ++cx) {
-        const std::size_t c = (cz * nc[1] + cy) * nc[0] + cx;
+  // Positions and radii in cell order, so the inner loop reads contiguous memory; the test is
+  // within()'s expression term by term ((x_i − x_j)² is the same number either way round).
+  xs_.resize(counted); ys_.resize(counted); zs_.resize(counted); rs_.resize(counted);
+  for (std::size_t a = 0; a < counted; ++a) {
+    const std::uint32_t i = order_[a];
+    xs_[a] = p.x[i]; ys_[a] = p.y[i]; zs_[a] = p.z[i]; rs_[a] = p.radius[i];
+  }
+  counted_ = counted;
+}
+
+void CellList::find_part(double skin, int part, int parts, std::vector<Pair>& out) const {
+  // Part k takes the cells holding the k-th share of the particles (cells in index order); the
+  // half stencil reaches ahead into other parts' cells, read only.
+  out.clear();
+  if (counted_ < 2) return;
+  const std::size_t* nc = nc_;
+  const std::size_t ncell = nc[0] * nc[1] * nc[2];
+  const std::size_t first = counted_ * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
+  const std::size_t last = counted_ * static_cast<std::size_t>(part + 1) / static_cast<std::size_t>(parts);
+  // Cells [c_begin, c_end): those whose first particle lies in [first, last).
+  const std::size_t c_begin = static_cast<std::size_t>(std::lower_bound(start_.begin(), start_.begin() + ncell, first) - start_.begin());
+  const std::size_t c_end = part + 1 == parts ? ncell
+      : static_cast<std::size_t>(std::lower_bound(start_.begin(), start_.begin() + ncell, last) - start_.begin());
+  const double* __restrict xs = xs_.data();
+  const double* __restrict ys = ys_.data();
+  const double* __restrict zs = zs_.data();
+  const double* __restrict rs = rs_.data();
+  std::vector<std::uint32_t> hit;
+  for (std::size_t c = c_begin; c < c_end; ++c) {
+        if (start_[c] == start_[c + 1]) continue;
+        const std::size_t cx = c % nc[0], cy = (c / nc[0]) % nc[1], cz = c / (nc[0] * nc[1]);
         // Half of the 27-cell stencil: each pair of cells is visited once.
         for (int dz = 0; dz <= 1; ++dz)
           for (int dy = (dz ? -1 : 0); dy <= 1; ++dy)
@@ -83,14 +117,26 @@ void CellList::find_pairs(const Particles& p, double skin, std::vector<Pair>& ou
                                      static_cast<std::size_t>(oy)) * nc[0] +
                                     static_cast<std::size_t>(ox);
               const bool same = (o == c);
-              for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a)
-                for (std::uint32_t b = same ? a + 1 : start_[o]; b < start_[o + 1]; ++b) {
-                  const std::uint32_t i = order_[a], j = order_[b];
-                  if (within(p, i, j, skin)) out.push_back({std::min(i, j), std::max(i, j)});
+              const std::uint32_t o1 = start_[o + 1];
+              if (hit.size() < o1 - start_[o]) hit.resize(o1 - start_[o]);
+              for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
+                const double xa = xs[a], ya = ys[a], za = zs[a], ra = rs[a];
+                // Branch-free: every candidate is written, the count moves on for a hit.
+                std::size_t nh = 0;
+                for (std::uint32_t b = same ? a + 1 : start_[o]; b < o1; ++b) {
+                  const double ddx = xa - xs[b], ddy = ya - ys[b], ddz = za - zs[b];
+                  const double reach = ra + rs[b] + skin;
+                  hit[nh] = b;
+                  nh += ddx * ddx + ddy * ddy + ddz * ddz < reach * reach ? 1 : 0;
                 }
+                const std::uint32_t i = order_[a];
+                for (std::size_t h = 0; h < nh; ++h) {
+                  const std::uint32_t j = order_[hit[h]];
+                  out.push_back({std::min(i, j), std::max(i, j)});
+                }
+              }
             }
-      }
-  std::sort(out.begin(), out.end());
+  }
 }
 
 std::vector<Pair> find_pairs_brute_force(const Particles& p, double skin) {

@@ -85,10 +85,26 @@ void Simulation::mark_active_fixed() {
 }
 
 void Simulation::rebuild() {
+  rebuild_begin();
+  part_pairs_.resize(1);
+  cells_.find_part(s_.skin, 0, 1, part_pairs_[0]);
+  rebuild_finish(1);
+}
+
+void Simulation::rebuild_begin() {
   ++rebuilds_;
   mark_active_fixed();
+  cells_.bin(p_, s_.skin, &include_);
+}
+
+void Simulation::rebuild_finish(int parts) {
+  // The parts' pairs, sorted: the canonical order, whatever the number of parts.
+  scratch_pairs_.clear();
+  for (int k = 0; k < parts; ++k)
+    scratch_pairs_.insert(scratch_pairs_.end(), part_pairs_[static_cast<std::size_t>(k)].begin(),
+                          part_pairs_[static_cast<std::size_t>(k)].end());
+  std::sort(scratch_pairs_.begin(), scratch_pairs_.end());
   // Pairs: carry each history over by pair identity (both lists are sorted).
-  cells_.find_pairs(p_, s_.skin, scratch_pairs_, &include_);
   std::vector<Vec3> history(scratch_pairs_.size());
   for (std::size_t a = 0, b = 0; a < scratch_pairs_.size() && b < pairs_.size();) {
     if (pairs_[b] < scratch_pairs_[a]) ++b;
@@ -175,9 +191,11 @@ std::pair<std::size_t, std::size_t> share(std::size_t n, int t, int threads) {
 
 void Simulation::run(std::uint64_t steps) {
   // One parallel region for all the steps (waking threads costs more than a step's integration
-  // in a VM), with two barriers and one serial section (the rare rebuild) a step: the same
-  // operations per particle, in the same order, as separate loops kick–drift–check–forces–kick,
-  // so the result does not depend on the thread count.
+  // in a VM), with two barriers a step (after the drift, after the forces) and a serial section
+  // only for the rare rebuild. The second half-kick of one step and the first half-kick and
+  // drift of the next run in one pass per particle: the same operations per particle, in the
+  // same order, as separate loops kick–drift–check–forces–kick, so the result does not depend on
+  // the thread count (nor on the fusion).
   if (steps == 0) return;
   const int threads = observer_ ? 1 : std::max(1, s_.threads);
   const double dt = s_.dt, h = 0.5 * dt, omega = fixed_omega_;
@@ -187,54 +205,79 @@ void Simulation::run(std::uint64_t steps) {
   moved_flags_.assign(static_cast<std::size_t>(threads), 0);
   const bool timing = timing_;
   const double angle0 = fixed_angle_;
-  // An exception must not leave a parallel region: the first one is kept, every thread stops at
-  // the next barrier, and it is thrown again after the region.
-  std::exception_ptr failure;
-  auto keep_failure = [&failure] {
-#pragma omp critical(dem_run_failure)
-    if (!failure) failure = std::current_exception();
-  };
+  // An exception must not leave a parallel region: it is kept, every thread stops at the same
+  // check, and it is thrown again after the region. The rebuild's is written only inside the
+  // single and the lanes' only between the checks that follow them, so every thread reads the
+  // same value at each check.
+  std::exception_ptr rebuild_failure, lane_failure;
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const auto [b, e] = share(n, t, nt);
     double angle = angle0;  // every thread accumulates the same angle, step by step
     Clock::time_point ta{}, tb{}, tc{}, td{};
+    const auto sec = [](Clock::time_point x, Clock::time_point y) { return std::chrono::duration<double>(y - x).count(); };
+    if (timing && t == 0) ta = Clock::now();
+    if (omega != 0.0) angle += omega * dt;
+    moved_flags_[static_cast<std::size_t>(t)] =
+        integrate(b, e, false, true, h, dt, std::cos(angle), std::sin(angle), limit2) ? 1 : 0;
+    if (timing && t == 0) timers_.integrate += sec(ta, Clock::now());
     for (std::uint64_t step = 0; step < steps; ++step) {
-      if (timing && t == 0) ta = Clock::now();
-      if (omega != 0.0) angle += omega * dt;
-      const double fc = std::cos(angle), fs = std::sin(angle);
-      moved_flags_[static_cast<std::size_t>(t)] = kick_drift(b, e, h, dt, fc, fs, limit2) ? 1 : 0;
       if (timing && t == 0) tb = Clock::now();
 #pragma omp barrier
+      bool any = false;
+      for (int k = 0; k < nt; ++k) any = any || moved_flags_[static_cast<std::size_t>(k)];
+      if (any) {  // the same on every thread
+        // The rebuild: binning serial, the pair search in one part per thread, the rest serial.
 #pragma omp single
-      {
-        if (step > 0) finish_lanes();  // the previous step's totals
-        reset_lane_totals();
-        bool any = false;
-        for (int k = 0; k < nt; ++k) any = any || moved_flags_[static_cast<std::size_t>(k)];
-        try {
-          if (any) rebuild();
-        } catch (...) {
-          keep_failure();
+        {
+          try {
+            part_pairs_.resize(static_cast<std::size_t>(nt));
+            part_failures_.assign(static_cast<std::size_t>(nt), nullptr);
+            rebuild_begin();
+          } catch (...) {
+            rebuild_failure = std::current_exception();
+          }
         }
+        if (rebuild_failure) break;
+        try {
+          cells_.find_part(s_.skin, t, nt, part_pairs_[static_cast<std::size_t>(t)]);
+        } catch (...) {
+          part_failures_[static_cast<std::size_t>(t)] = std::current_exception();
+        }
+#pragma omp barrier
+#pragma omp single
+        {
+          try {
+            for (const auto& f : part_failures_)
+              if (f) std::rethrow_exception(f);
+            rebuild_finish(nt);
+          } catch (...) {
+            rebuild_failure = std::current_exception();
+          }
+        }
+        if (rebuild_failure) break;
       }
-      if (failure) break;  // after the single's barrier: every thread sees the same
       if (timing && t == 0) tc = Clock::now();
       try {
         for (int l = t; l < kLanes; l += nt) run_lane(l);
       } catch (...) {
-        keep_failure();
+#pragma omp critical(dem_run_failure)
+        if (!lane_failure) lane_failure = std::current_exception();
       }
 #pragma omp barrier
-      if (failure) break;
+      if (lane_failure) break;
       if (timing && t == 0) td = Clock::now();
-      reduce_and_kick(b, e, h);
+      // The lanes' totals are final and are not touched again before the next barrier.
+      if (t == 0) finish_lanes();
+      const bool last = step + 1 == steps;
+      if (!last && omega != 0.0) angle += omega * dt;
+      const bool moved = integrate(b, e, true, !last, h, dt, std::cos(angle), std::sin(angle), limit2);
+      if (!last) moved_flags_[static_cast<std::size_t>(t)] = moved ? 1 : 0;
       if (timing && t == 0) {
         // Thread 0's own integration; the wait for the other thread and the rebuilds count as
         // neighbour search, the lanes (to the slower one) as contacts and walls.
-        const auto sec = [](Clock::time_point x, Clock::time_point y) { return std::chrono::duration<double>(y - x).count(); };
-        timers_.integrate += sec(ta, tb) + sec(td, Clock::now());
+        timers_.integrate += sec(td, Clock::now());
         timers_.rebuild += sec(tb, tc);
         split_force_time(sec(tc, td));
       }
@@ -242,51 +285,119 @@ void Simulation::run(std::uint64_t steps) {
 #pragma omp single
     fixed_angle_ = angle;
   }
-  if (failure) std::rethrow_exception(failure);
-  finish_lanes();
+  if (rebuild_failure || lane_failure) lane_buffers_clean_ = false;  // they may hold partial sums
+  if (rebuild_failure) std::rethrow_exception(rebuild_failure);
+  if (lane_failure) std::rethrow_exception(lane_failure);
   for (std::uint64_t step = 0; step < steps; ++step) time_ += dt;
   steps_ += steps;
 }
 
 namespace {
-// Half a velocity Verlet kick of free particle i (fixed particles keep their prescribed motion).
-inline void half_kick(Particles& p, std::size_t i, double h, const Vec3& g) {
-  const double im = p.inv_mass[i];
-  if (im == 0.0) return;
-  p.vx[i] += h * (p.fx[i] * im + g.x);
-  p.vy[i] += h * (p.fy[i] * im + g.y);
-  p.vz[i] += h * (p.fz[i] * im + g.z);
-  const double ii = p.inv_inertia[i];
-  p.wx[i] += h * p.tx[i] * ii;
-  p.wy[i] += h * p.ty[i] * ii;
-  p.wz[i] += h * p.tz[i] * ii;
+// Half a velocity Verlet kick of particles [b, e), all free (a plain loop, in SIMD lanes).
+void half_kick_free(Particles& p, std::size_t b, std::size_t e, double h, const Vec3& g) {
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict vz = p.vz.data();
+  double* __restrict wx = p.wx.data();
+  double* __restrict wy = p.wy.data();
+  double* __restrict wz = p.wz.data();
+  const double* __restrict fx = p.fx.data();
+  const double* __restrict fy = p.fy.data();
+  const double* __restrict fz = p.fz.data();
+  const double* __restrict tx = p.tx.data();
+  const double* __restrict ty = p.ty.data();
+  const double* __restrict tz = p.tz.data();
+  const double* __restrict inv_m = p.inv_mass.data();
+  const double* __restrict inv_i = p.inv_inertia.data();
+  const double gx = g.x, gy = g.y, gz = g.z;
+  // GCC does not take __restrict on local pointers as proof of no aliasing; ivdep says it.
+#pragma GCC ivdep
+  for (std::size_t i = b; i < e; ++i) {
+    const double im = inv_m[i], ii = inv_i[i];
+    vx[i] += h * (fx[i] * im + gx);
+    vy[i] += h * (fy[i] * im + gy);
+    vz[i] += h * (fz[i] * im + gz);
+    wx[i] += h * tx[i] * ii;
+    wy[i] += h * ty[i] * ii;
+    wz[i] += h * tz[i] * ii;
+  }
+}
+
+// The same where some particles may be fixed (they keep their prescribed motion).
+void half_kick_mixed(Particles& p, std::size_t b, std::size_t e, double h, const Vec3& g) {
+  for (std::size_t i = b; i < e; ++i)
+    if (p.inv_mass[i] != 0.0) half_kick_free(p, i, i + 1, h, g);
+}
+
+bool any_fixed(const Particles& p, std::size_t b, std::size_t e) {
+  const double* __restrict inv_m = p.inv_mass.data();
+  int any = 0;
+  for (std::size_t i = b; i < e; ++i) any |= inv_m[i] == 0.0;
+  return any != 0;
 }
 }  // namespace
 
-bool Simulation::kick_drift(std::size_t b, std::size_t e, double h, double dt, double fc, double fs,
-                            double limit2) {
-  const Vec3 g = s_.gravity;
-  const bool rotating = fixed_omega_ != 0.0;
-  bool moved = false;
+bool Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, double fs, double limit2,
+                       bool fixed_here) {
+  // Every particle drifts except the fixed ones of a rotating wall, which are placed on their
+  // circle; then the displacement since the last rebuild is checked. Without such particles in
+  // [b, e) the loop has no branch (SIMD lanes).
+  double* __restrict x = p_.x.data();
+  double* __restrict y = p_.y.data();
+  double* __restrict z = p_.z.data();
+  const double* __restrict vx = p_.vx.data();
+  const double* __restrict vy = p_.vy.data();
+  const double* __restrict vz = p_.vz.data();
+  const double* __restrict x0 = x0_.data();
+  const double* __restrict y0 = y0_.data();
+  const double* __restrict z0 = z0_.data();
+  int moved = 0;
+  if (!(fixed_here && fixed_omega_ != 0.0)) {
+#pragma GCC ivdep
+    for (std::size_t i = b; i < e; ++i) {
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+      z[i] += dt * vz[i];
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+      moved |= dx * dx + dy * dy + dz * dz > limit2;
+    }
+    return moved != 0;
+  }
   for (std::size_t i = b; i < e; ++i) {
-    half_kick(p_, i, h, g);
-    if (rotating && p_.fixed(i)) {
+    if (p_.fixed(i)) {
       place_fixed_one(i, fc, fs);
     } else {
-      p_.x[i] += dt * p_.vx[i];
-      p_.y[i] += dt * p_.vy[i];
-      p_.z[i] += dt * p_.vz[i];
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+      z[i] += dt * vz[i];
     }
-    const double dx = p_.x[i] - x0_[i], dy = p_.y[i] - y0_[i], dz = p_.z[i] - z0_[i];
-    moved = moved || dx * dx + dy * dy + dz * dz > limit2;
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+    moved |= dx * dx + dy * dy + dz * dz > limit2;
   }
-  return moved;
+  return moved != 0;
 }
 
-void Simulation::reduce_and_kick(std::size_t b, std::size_t e, double h) {
-  reduce_forces(b, e);
+bool Simulation::integrate(std::size_t b, std::size_t e, bool finish, bool start, double h,
+                           double dt, double fc, double fs, double limit2) {
+  // In chunks that stay in L1: [reduce the lanes' forces, half kick] ends a step, [half kick,
+  // drift, check] starts the next; per particle in that order, as in separate passes.
+  constexpr std::size_t kChunk = 512;
   const Vec3 g = s_.gravity;
-  for (std::size_t i = b; i < e; ++i) half_kick(p_, i, h, g);
+  bool moved = false;
+  for (std::size_t c0 = b; c0 < e; c0 += kChunk) {
+    const std::size_t c1 = std::min(e, c0 + kChunk);
+    const bool fixed_here = any_fixed(p_, c0, c1);
+    const auto kick = fixed_here ? half_kick_mixed : half_kick_free;
+    if (finish) {
+      reduce_forces(c0, c1);
+      kick(p_, c0, c1, h, g);
+    }
+    if (start) {
+      kick(p_, c0, c1, h, g);
+      moved = drift(c0, c1, dt, fc, fs, limit2, fixed_here) || moved;
+    }
+  }
+  return moved;
 }
 
 double Simulation::potential_energy() const {

@@ -118,8 +118,7 @@ void Simulation::force_lane(int lane, Lane& out) {
   double elastic = 0.0, max_overlap = 0.0;
   std::size_t contacts = 0;
   if (!out.block) out.block = std::make_shared<ContactBlock>();
-  // The lane's thread zeroes its own buffer, so its cache lines stay with that core.
-  std::fill(F + 6 * out.lo, F + 6 * out.hi, 0.0);
+  // The buffer is +0 here: the reduction of the previous step zeroed what it read.
   ContactBlock& B = *out.block;
 
   for (std::size_t b0 = p0; b0 < p1; b0 += ContactBlock::kSize) {
@@ -220,20 +219,23 @@ void Simulation::force_lane(int lane, Lane& out) {
   const auto t_walls = timing_ ? Clock::now() : Clock::time_point{};
   if (timing_) out.pair_seconds = std::chrono::duration<double>(t_walls - t_pairs).count();
   const bool wall_fault = law.parameters().faults.wall_velocity_ignored;
-  for (std::size_t k = w0; k < w1; ++k) {
-    auto& c = wall_candidates_[k];
+  const double* __restrict mass = p_.mass.data();
+  WallCandidate* __restrict cand = wall_candidates_.data();
+  // One wall contact as ContactLaw::evaluate and account() do it: any wall, any option.
+  auto wall_contact = [&](std::size_t k) {
+    auto& c = cand[k];
     const std::uint32_t i = c.i;
     const auto t = touch(walls_[c.wall], Vec3{x[i], y[i], z[i]}, rad[i]);
     if (!t) {
       if (Energy && norm2(c.history) > 0.0)
-        out.ledger.spring_lost += 0.5 * law.tangential_stiffness(p_.mass[i]) * norm2(c.history);
+        out.ledger.spring_lost += 0.5 * law.tangential_stiffness(mass[i]) * norm2(c.history);
       c.history = {};
-      continue;
+      return;
     }
     const double ai = rad[i] - 0.5 * t->overlap;
     const Vec3 wall_v = wall_fault ? Vec3{} : t->wall_velocity;
     const Vec3 vel = Vec3{vx[i], vy[i], vz[i]} + cross(Vec3{wx[i], wy[i], wz[i]}, -ai * t->normal) - wall_v;
-    const double m_eff = p_.mass[i];
+    const double m_eff = mass[i];
     const auto res = law.evaluate({t->normal, t->overlap, vel, m_eff, t->friction}, c.history, dt);
     if constexpr (Energy) {
       account(out.ledger, m_eff, t->normal, vel, c.history, res);
@@ -248,6 +250,88 @@ void Simulation::force_lane(int lane, Lane& out) {
     if constexpr (Observe)
       observer_->on_contact({true, i, c.wall, t->normal, t->overlap, vel, m_eff, res.normal_force,
                              res.force, res.tangential_force});
+  };
+  // The candidates of one sphere wall in blocks, as the pairs: (A) which touch (a wall contact
+  // that has opened forgets its history), (B) touch() and the law in SIMD lanes, (C) the sums in
+  // candidate order. The same arithmetic as wall_contact, expression by expression.
+  auto sphere_wall_run = [&](std::size_t k0, std::size_t k1, const SphereWall& sw) {
+    const double cx = sw.centre.x, cy = sw.centre.y, cz = sw.centre.z, R = sw.radius;
+    const double omega = sw.omega_x, mu = sw.friction;
+    for (std::size_t b0 = k0; b0 < k1; b0 += ContactBlock::kSize) {
+      const std::size_t b1 = std::min(k1, b0 + ContactBlock::kSize);
+      std::size_t n = 0;
+      for (std::size_t k = b0; k < b1; ++k) {
+        const std::uint32_t i = cand[k].i;
+        const Vec3 d{x[i] - cx, y[i] - cy, z[i] - cz};
+        const bool apart = std::sqrt(norm2(d)) + rad[i] - R <= 0.0;
+        B.pair[n] = static_cast<std::uint32_t>(k);
+        B.i[n] = static_cast<std::int32_t>(i);
+        n += apart ? 0 : 1;
+        if (apart) {
+          Vec3& h = cand[k].history;
+          if (Energy && norm2(h) > 0.0) out.ledger.spring_lost += 0.5 * law.tangential_stiffness(mass[i]) * norm2(h);
+          h = {};
+        }
+      }
+#pragma GCC ivdep
+      for (std::size_t c = 0; c < n; ++c) {
+        const std::uint32_t k = B.pair[c];
+        const std::int32_t i = B.i[c];
+        const Vec3 pos{x[i], y[i], z[i]};
+        const Vec3 d = pos - Vec3{cx, cy, cz};
+        const double dist = std::sqrt(norm2(d));
+        const double overlap = dist + rad[i] - R;
+        const Vec3 nrm = -d / dist;
+        const Vec3 cp = pos - (rad[i] - 0.5 * overlap) * nrm;
+        const Vec3 vwall = cross(Vec3{omega, 0.0, 0.0}, cp - Vec3{cx, cy, cz});
+        const double ai = rad[i] - 0.5 * overlap;
+        const Vec3 vel = Vec3{vx[i], vy[i], vz[i]} + cross(Vec3{wx[i], wy[i], wz[i]}, -ai * nrm) - vwall;
+        const double m_eff = mass[i];
+        const Vec3 old = cand[k].history;
+        const ContactKernelOut r = contact_kernel<Model, Plain>(kc, nrm.x, nrm.y, nrm.z, overlap, vel.x, vel.y,
+                                                                vel.z, m_eff, mu, old.x, old.y, old.z, dt);
+        const Vec3 force{r.fx, r.fy, r.fz}, ft{r.tfx, r.tfy, r.tfz}, zeta{r.hx, r.hy, r.hz};
+        const Vec3 torque = -ai * cross(nrm, ft);
+        B.hx[c] = r.hx; B.hy[c] = r.hy; B.hz[c] = r.hz;
+        B.fx[c] = force.x; B.fy[c] = force.y; B.fz[c] = force.z;
+        B.tix[c] = torque.x; B.tiy[c] = torque.y; B.tiz[c] = torque.z;
+        const double kn = m_eff * w0sq;
+        B.elastic[c] = 0.5 * kn * overlap * overlap + 0.5 * ks_ratio * kn * norm2(zeta);
+        B.overlap_rel[c] = overlap / (2.0 * rad[i]);
+        if constexpr (Energy) {
+          const double vn = dot(vel, nrm);
+          B.dashpot[c] = 2.0 * gamma * m_eff * vn * vn * dt;
+          const double ks = ks_ratio * m_eff * w0sq;
+          B.friction[c] = -dot(ft, vel - vn * nrm) * dt - 0.5 * ks * (norm2(zeta) - norm2(old));
+          B.wall_work[c] = dot(force, vwall) * dt;
+        }
+      }
+      for (std::size_t c = 0; c < n; ++c) {
+        const std::uint32_t k = B.pair[c];
+        cand[k].history = {B.hx[c], B.hy[c], B.hz[c]};
+        if constexpr (Energy) {
+          out.ledger.dashpot += B.dashpot[c];
+          out.ledger.friction += B.friction[c];
+          out.ledger.wall_work += B.wall_work[c];
+        }
+        add_force(cand[k].i, {B.fx[c], B.fy[c], B.fz[c]}, {B.tix[c], B.tiy[c], B.tiz[c]});
+        elastic += B.elastic[c];
+        max_overlap = std::max(max_overlap, B.overlap_rel[c]);
+      }
+      contacts += n;
+    }
+  };
+  for (std::size_t k0 = w0; k0 < w1;) {
+    // A run of candidates of one wall (they are sorted by wall).
+    std::size_t k1 = k0 + 1;
+    while (k1 < w1 && cand[k1].wall == cand[k0].wall) ++k1;
+    const auto* sw = std::get_if<SphereWall>(&walls_[cand[k0].wall]);
+    if (Plain && !Observe && !wall_fault && sw) {
+      sphere_wall_run(k0, k1, *sw);
+    } else {
+      for (std::size_t k = k0; k < k1; ++k) wall_contact(k);
+    }
+    k0 = k1;
   }
   out.elastic = elastic;
   out.max_overlap = max_overlap;
@@ -263,35 +347,74 @@ void Simulation::dispatch(int l, Lane& lane) {
 
 void Simulation::prepare_lanes() {
   lanes_.resize(kLanes);
-  for (auto& l : lanes_) l.force.resize(6 * p_.size());
+  for (auto& l : lanes_) {
+    if (!lane_buffers_clean_ || l.force.size() != 6 * p_.size()) l.force.assign(6 * p_.size(), 0.0);
+  }
+  lane_buffers_clean_ = true;
   reset_lane_totals();
 }
 
 void Simulation::reset_lane_totals() {
-  for (auto& l : lanes_) {
-    l.ledger = {};
-    l.elastic = l.max_overlap = 0.0;
-    l.contacts = 0;
-    l.pair_seconds = l.wall_seconds = 0.0;
-  }
+  for (auto& l : lanes_) reset_lane_totals(l);
+}
+
+void Simulation::reset_lane_totals(Lane& l) {
+  l.ledger = {};
+  l.elastic = l.max_overlap = 0.0;
+  l.contacts = 0;
+  l.pair_seconds = l.wall_seconds = 0.0;
 }
 
 void Simulation::reduce_forces(std::size_t begin, std::size_t end) {
-  // F = lane 0's sum + lane 1's sum, outside a lane's range its sum is +0 (as a zeroed buffer).
+  // F = lane 0's sum + lane 1's sum; outside a lane's range its sum is +0 (as a zeroed buffer),
+  // written as + 0.0 so that the bits are those of adding a zeroed buffer (−0 + 0 = +0). What is
+  // read is zeroed again for the next step. [begin, end) is cut where a lane's range starts or
+  // ends, so that each piece is one plain loop.
   static_assert(kLanes == 2);
-  const Lane& L0 = lanes_[0];
-  const Lane& L1 = lanes_[1];
-  const double* __restrict B0 = L0.force.data();
-  const double* __restrict B1 = L1.force.data();
-  double* F[6] = {p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
-  for (std::size_t i = begin; i < end; ++i) {
-    const bool in0 = i >= L0.lo && i < L0.hi, in1 = i >= L1.lo && i < L1.hi;
-    for (int c = 0; c < 6; ++c) F[c][i] = (in0 ? B0[6 * i + c] : 0.0) + (in1 ? B1[6 * i + c] : 0.0);
+  Lane& L0 = lanes_[0];
+  Lane& L1 = lanes_[1];
+  double* __restrict B0 = L0.force.data();
+  double* __restrict B1 = L1.force.data();
+  double* __restrict fx = p_.fx.data();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict fz = p_.fz.data();
+  double* __restrict tx = p_.tx.data();
+  double* __restrict ty = p_.ty.data();
+  double* __restrict tz = p_.tz.data();
+  auto clip = [&](std::size_t v) { return std::clamp(v, begin, end); };
+  std::size_t cut[6] = {begin, end, clip(L0.lo), clip(L0.hi), clip(L1.lo), clip(L1.hi)};
+  std::sort(cut, cut + 6);
+  for (int s = 0; s < 5; ++s) {
+    const std::size_t s0 = cut[s], s1 = cut[s + 1];
+    if (s0 == s1) continue;
+    const bool in0 = s0 >= L0.lo && s0 < L0.hi, in1 = s0 >= L1.lo && s0 < L1.hi;
+    if (in0 && in1) {
+#pragma GCC ivdep
+      for (std::size_t i = s0; i < s1; ++i) {
+        const double* a = B0 + 6 * i;
+        const double* c = B1 + 6 * i;
+        fx[i] = a[0] + c[0]; fy[i] = a[1] + c[1]; fz[i] = a[2] + c[2];
+        tx[i] = a[3] + c[3]; ty[i] = a[4] + c[4]; tz[i] = a[5] + c[5];
+      }
+    } else if (in0 || in1) {
+      const double* __restrict B = in0 ? B0 : B1;
+#pragma GCC ivdep
+      for (std::size_t i = s0; i < s1; ++i) {
+        const double* a = B + 6 * i;
+        fx[i] = a[0] + 0.0; fy[i] = a[1] + 0.0; fz[i] = a[2] + 0.0;
+        tx[i] = a[3] + 0.0; ty[i] = a[4] + 0.0; tz[i] = a[5] + 0.0;
+      }
+    } else {
+      for (std::size_t i = s0; i < s1; ++i) fx[i] = fy[i] = fz[i] = tx[i] = ty[i] = tz[i] = 0.0;
+    }
+    if (in0) std::fill(B0 + 6 * s0, B0 + 6 * s1, 0.0);
+    if (in1) std::fill(B1 + 6 * s0, B1 + 6 * s1, 0.0);
   }
 }
 
 void Simulation::run_lane(int l) {
   Lane& lane = lanes_[static_cast<std::size_t>(l)];
+  reset_lane_totals(lane);  // by the lane's own thread: no serial section for it
   const bool plain = KernelConstants(law_.parameters(), 0.0, 0.0).plain();
   if (law_.parameters().tangential == TangentialModel::cundall_strack)
     plain ? dispatch<TangentialModel::cundall_strack, true>(l, lane) : dispatch<TangentialModel::cundall_strack, false>(l, lane);

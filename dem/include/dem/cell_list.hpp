@@ -21,9 +21,15 @@ class CellList {
   // only particles i with include[i] != 0 take part.
   void find_pairs(const Particles& p, double skin, std::vector<Pair>& out,
                   const std::vector<std::uint8_t>* include = nullptr);
+  // The same in parts, for threads: bin() once, then find_part(k, parts) for k < parts (each
+  // into its own vector, in any order); the union of the parts, sorted, is find_pairs().
+  void bin(const Particles& p, double skin, const std::vector<std::uint8_t>* include = nullptr);
+  void find_part(double skin, int part, int parts, std::vector<Pair>& out) const;
 
  private:
   std::vector<std::uint32_t> cell_of_, start_, order_;
+  std::vector<double> xs_, ys_, zs_, rs_;  // in cell order
+  std::size_t nc_[3] = {0, 0, 0}, counted_ = 0;
 };
 
 // A hash key for cell (a, b, c) of an unbounded grid (21 bits a coordinate, wrapping far out):

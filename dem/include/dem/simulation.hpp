@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <exception>
 #include <iosfwd>
 #include <memory>
 #include <vector>
@@ -125,10 +126,23 @@ class Simulation {
     Vec3 history;
   };
   void rebuild();
+  // rebuild() in three parts, for the threads of run(): rebuild_begin() (serial: active wall
+  // particles, cell binning), cells_.find_part(k) into part_pairs_[k] (one per thread), then
+  // rebuild_finish(parts) (serial: the sorted union, histories, wall candidates, constants).
+  void rebuild_begin();
+  void rebuild_finish(int parts);
+  std::vector<std::vector<Pair>> part_pairs_;
+  std::vector<std::exception_ptr> part_failures_;
   // The parts of step(), each over a thread's share [begin, end) of the particles.
-  bool kick_drift(std::size_t begin, std::size_t end, double half_dt, double dt, double cos_a,
-                  double sin_a, double limit2);  // true if one moved more than skin/2
-  void reduce_and_kick(std::size_t begin, std::size_t end, double half_dt);
+  // Drift (fixed particles of a rotating wall placed instead) and the displacement check: true
+  // if one moved more than skin/2 since the last rebuild.
+  // fixed_here: some particle in [begin, end) may be fixed.
+  bool drift(std::size_t begin, std::size_t end, double dt, double cos_a, double sin_a, double limit2,
+             bool fixed_here);
+  // finish: reduce the lanes' forces and half kick (the end of a step); start: half kick, drift
+  // and check (the start of the next). Returns drift()'s answer.
+  bool integrate(std::size_t begin, std::size_t end, bool finish, bool start, double half_dt,
+                 double dt, double cos_a, double sin_a, double limit2);
   std::vector<char> moved_flags_;  // per thread, this step
   void mark_active_fixed();
   // The force loop runs in a fixed number of lanes, each over a fixed share of the pairs and
@@ -145,6 +159,9 @@ class Simulation {
     std::size_t lo = 0, hi = 0;                      // particles [lo, hi) this lane touches
   };
   std::vector<Lane> lanes_;
+  // The lanes' buffers are +0 between steps: the reduction zeroes what it has read, so no lane
+  // clears its buffer before it adds (false after a run that threw part-way).
+  bool lane_buffers_clean_ = true;
   template <TangentialModel Model, bool Plain, bool Energy, bool Observe>
   void force_lane(int lane, Lane& out);
   template <TangentialModel Model, bool Plain>
@@ -153,6 +170,7 @@ class Simulation {
   void reduce_forces(std::size_t begin, std::size_t end);
   void run_lane(int lane);
   void reset_lane_totals();
+  static void reset_lane_totals(Lane& l);
   void finish_lanes();
   void split_force_time(double seconds);
   // Per pair, constant between rebuilds: worked out once beside the pair list.
