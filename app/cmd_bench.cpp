@@ -32,6 +32,10 @@ void add_bench_command(CLI::App& root) {
   cmd->add_option("--analysis-every", o->analysis_every, "steps between on-line analysis samples (0: none)")
       ->capture_default_str();
   cmd->add_option("--radius", o->radius, "loose scene: tumbler radius [m]")->capture_default_str();
+  cmd->add_option("--skin", o->skin, "neighbour skin [m] (0: the case default, 0.1 d_small)")->capture_default_str();
+  cmd->add_option("--settle", o->settle,
+                  "loose scene: settle the bed by dem::settle for this many seconds first, so that it has contacts "
+                  "(0: not settled)")->capture_default_str();
   cmd->add_flag("--json", *json, "print the result as JSON on stdout");
   cmd->callback([o, json] {
     const auto r = dem::run_bench(*o, std::cerr);

@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# Cost against N (issue 5, docs/performance.md), one thread: `--scene loose`, loose beds
-# (dem::fill_loose_bed, not settled) of growing R, short runs after a 5000-step warm-up. They
-# are still falling and hold almost no contacts: this measures everything but the contacts.
-# Prints N, particle-steps/s, ns per particle-step, contacts and neighbour pairs per particle,
-# rebuilds. Hold the build lock:  flock /tmp/tumbler-build.lock bash scripts/bench-scaling.sh
+# Cost against N (issue 5, docs/performance.md), one thread: `--scene loose`, beds of growing R
+# (dem::fill_loose_bed, 30 % fill) settled first by dem::settle for SETTLE seconds (default
+# 0.05 s, so that the bed has contacts; SETTLE=0: the falling loose bed, almost no contacts),
+# then WARMUP steps of rotation and 3 repeats of STEPS steps. Prints N, particle-steps/s, ns per
+# particle-step, contacts and neighbour pairs per particle, rebuilds per repeat.
+# Hold the build lock:  flock /tmp/tumbler-build.lock bash scripts/bench-scaling.sh
+# RADII="0.022 0.035" to choose the radii (default 0.022 ... 0.21 m, about 1e3 ... 1e6 particles).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 tumbler="${TUMBLER:-$here/build/release/app/tumbler}"
 steps="${STEPS:-1000}"
-radii=(0.02 0.035 0.05 0.07 0.1)
+settle="${SETTLE:-0.05}"
+warmup="${WARMUP:-1000}"
+read -r -a radii <<< "${RADII:-0.022 0.035 0.05 0.07 0.1 0.14 0.21}"
 row() {  # label=... row BENCH-OPTIONS
-  "$tumbler" bench "$@" --steps "$steps" --repeat 3 --threads 1 --json 2>/dev/null |
+  "$tumbler" bench "$@" --settle "$settle" --warmup "$warmup" --steps "$steps" --repeat 3 --threads 1 --json 2>/dev/null |
     python3 -c '
 import json, sys
 r = json.load(sys.stdin); label = sys.argv[1]; n = r["particles"]

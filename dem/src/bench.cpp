@@ -177,12 +177,14 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 
 BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   if (o.steps == 0) throw std::invalid_argument("--steps must be > 0");
+  if (!(o.settle >= 0.0)) throw std::invalid_argument("--settle must be >= 0");
   if (o.repeat < 1) throw std::invalid_argument("--repeat must be >= 1");
   if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
   BenchResult r;
   r.options = o;
   const auto t_setup = Clock::now();
   Case c = scaled_case(o.threads);
+  c.skin = o.skin;
   Particles bed;
   double rss0 = 0;
   std::string desc;
@@ -233,14 +235,18 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   } else if (o.scene == "loose") {
     c.radius = o.radius;
     bed = fill_loose_bed(c, 1);
-    desc = fmt("loose bed of R = %.4g m (fill_loose_bed, seed 1), not settled: cost against N", o.radius);
+    desc = o.settle > 0.0
+               ? fmt("loose bed of R = %.4g m (fill_loose_bed, seed 1), settled by dem::settle for %.3g s "
+                     "(--settle): cost against N", o.radius, o.settle)
+               : fmt("loose bed of R = %.4g m (fill_loose_bed, seed 1), not settled: cost against N", o.radius);
+    c.settle_time = o.settle;
   } else {
     throw std::invalid_argument("unknown scene '" + o.scene +
                                 "' (scaled-smooth, scaled-rough, paper-smooth, loose)");
   }
   rss0 = rss_bytes();
   Simulation sim = build_scene(c, std::move(bed));
-  if (o.scene == "paper-smooth") {
+  if (o.scene == "paper-smooth" || (o.scene == "loose" && o.settle > 0.0)) {
     log << "bench: settling " << sim.particles().size() << " particles for " << c.settle_time << " s ...\n";
     settle(sim, c);
   }

@@ -46,6 +46,8 @@ struct BenchOptions {
   bool energy = true;            // energy tracking, as `tumbler run` does
   std::uint64_t analysis_every = 5000;  // steps between on-line analysis samples (0: none)
   double radius = 0.035;         // loose scene only
+  double skin = 0.0;             // neighbour skin [m]; 0: the case default 0.1 d_small = 0.2 mm
+  double settle = 0.0;           // loose scene: settle by dem::settle for this long first [s]
 };
 
 struct BenchRepeat {
