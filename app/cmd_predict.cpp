@@ -67,11 +67,12 @@ void add_model_options(CLI::App* cmd, ModelOptions& m) {
   cmd->add_option("--atol", m.solver.abs_tol, "CVODE absolute tolerance")->capture_default_str();
 }
 
-reduced::Transport transport_for(const ModelOptions& m, const reduced::Bed& bed) {
-  if (m.drift.empty()) return reduced::closure_transport(bed, m.closure);
-  const reduced::DriftTable table = reduced::read_drift_table(m.drift, m.drift_group);
+// The drift table given with --drift, checked against the bed; none for the closure.
+std::optional<reduced::DriftTable> drift_table_for(const ModelOptions& m, const reduced::Bed& bed) {
+  if (m.drift.empty()) return std::nullopt;
+  reduced::DriftTable table = reduced::read_drift_table(m.drift, m.drift_group);
   reduced::check_fits(table, bed);
-  return reduced::transport_from_passes(reduced::interpolated_passes(table));
+  return table;
 }
 
 std::string json_number(double v) {
@@ -174,13 +175,13 @@ void add_predict_command(CLI::App& root) {
   cmd->callback([o] {
     const auto& m = o->model;
     const reduced::Bed bed = reduced::make_bed(m.radius, m.fill);
-    const reduced::Transport t = transport_for(m, bed);
+    const std::optional<reduced::DriftTable> table = drift_table_for(m, bed);
+    const reduced::Transport t = table ? reduced::transport_from_passes(reduced::interpolated_passes(*table))
+                                       : reduced::closure_transport(bed, m.closure);
     const reduced::Prediction p = reduced::predict(bed, t, m.large_fraction, m.solver);
     std::optional<reduced::PredictionSpread> u;
-    if (o->uncertainty > 0) {
-      const reduced::DriftTable table = reduced::read_drift_table(m.drift, m.drift_group);
-      u = reduced::predict_spread(bed, table, m.large_fraction, m.solver, o->uncertainty, 1);
-    }
+    if (o->uncertainty > 0)  // --uncertainty needs --drift, so the table is there
+      u = reduced::predict_spread(bed, *table, m.large_fraction, m.solver, o->uncertainty, 1);
     if (o->json) print_json(std::cout, p, m, u ? &*u : nullptr);
     else print_summary(std::cout, p, m, u ? &*u : nullptr);
     if (!o->output.empty()) {
