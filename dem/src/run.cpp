@@ -185,9 +185,17 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     traj.load(f);
     sim.emplace(Particles{}, c.contact, settings_of(c));  // load() brings the walls back
     sim->load(f);
-    const std::string stored = read_attribute_string(o.output + ".partial", "case_toml");
-    if (stored != to_toml(c))
-      throw std::runtime_error("--resume: " + o.case_path + " differs from the case this run was started with");
+    // The skin and the thread count change only the cost (tests/scene): they may differ.
+    Case started = parse_case(read_attribute_string(o.output + ".partial", "case_toml"), "the run's stored case");
+    const double old_skin = sim->settings().skin;
+    started.skin = c.skin;
+    started.threads = c.threads;
+    if (!same_case(started, c))
+      throw std::runtime_error("--resume: " + o.case_path + " differs from the case this run was started with"
+                               " (only [contact] skin_mm and [run] threads may change)");
+    sim->set_cost_settings(settings_of(c).skin, c.threads);
+    if (sim->settings().skin != old_skin)
+      log << "resuming with skin " << sim->settings().skin * 1e3 << " mm (was " << old_skin * 1e3 << " mm)\n";
     // Snapshots and profiles carry the rotation time tk(k) = k dt (k steps since rotation began),
     // not the simulation clock (which includes settling): trim by the same time.
     const double t_rotation = static_cast<double>(sim->steps() - st.rotation_step0) * c.dt();

@@ -144,6 +144,14 @@ void Simulation::rebuild_finish(int parts) {
   z0_ = p_.z;
 }
 
+void Simulation::set_cost_settings(double skin, int threads) {
+  if (!(skin >= 0.0)) throw std::invalid_argument("skin = " + fmt(skin) + " m: must be >= 0");
+  s_.threads = threads;
+  if (skin == s_.skin) return;
+  s_.skin = skin;
+  rebuild();
+}
+
 void Simulation::set_fixed_rotation(double omega_x) {
   fixed_omega_ = omega_x;
   fixed_angle_ = 0.0;

@@ -33,21 +33,48 @@ void Simulation::refresh_pair_constants() {
     c.fixed_side = p_.fixed(i) ? 1 : p_.fixed(j) ? 2 : 0;
     c.mu = c.fixed_side ? s_.friction_fixed : s_.friction;
   }
+  // The lanes split the particles, not the pair list: lane 0 takes the rows (the pairs (i, j)
+  // and the wall contacts of i) with i below the median free particle, lane 1 the rest. The
+  // split depends only on which particles are free, so a listed pair that does not touch adds
+  // nothing anywhere and the skin (and the rebuild times it sets) changes no bit of the sums.
+  std::size_t free_count = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) free_count += p_.fixed(i) ? 0 : 1;
+  std::size_t split = 0;
+  for (std::size_t seen = 0; split < p_.size() && seen < free_count / 2; ++split) seen += p_.fixed(split) ? 0 : 1;
+  static_assert(kLanes == 2);
+  const auto lane_of = [split](std::size_t i) { return i < split ? 0 : 1; };
+  lanes_.resize(kLanes);
+  const auto pair_cut = static_cast<std::size_t>(
+      std::partition_point(pairs_.begin(), pairs_.end(), [&](const Pair& q) { return lane_of(q.i) == 0; }) -
+      pairs_.begin());
+  lanes_[0].pair_begin = 0;
+  lanes_[0].pair_end = lanes_[1].pair_begin = pair_cut;
+  lanes_[1].pair_end = pairs_.size();
+  // Wall candidates are sorted by wall, then particle: each lane takes part of each wall's run.
+  for (auto& lane : lanes_) lane.wall_runs.clear();
+  const std::size_t nw = wall_candidates_.size();
+  for (std::size_t k0 = 0; k0 < nw;) {
+    std::size_t k1 = k0 + 1;
+    while (k1 < nw && wall_candidates_[k1].wall == wall_candidates_[k0].wall) ++k1;
+    std::size_t cut = k0;
+    while (cut < k1 && lane_of(wall_candidates_[cut].i) == 0) ++cut;
+    if (cut > k0) lanes_[0].wall_runs.push_back({k0, cut});
+    if (k1 > cut) lanes_[1].wall_runs.push_back({cut, k1});
+    k0 = k1;
+  }
   // The range of particle indices each lane's contacts touch: the lane zeroes and fills only
   // that part of its buffer (the rest is +0), and the reduction reads only that part.
-  lanes_.resize(kLanes);
-  const std::size_t np = pairs_.size(), nw = wall_candidates_.size();
-  for (int l = 0; l < kLanes; ++l) {
-    Lane& lane = lanes_[static_cast<std::size_t>(l)];
+  for (auto& lane : lanes_) {
     std::size_t lo = p_.size(), hi = 0;
-    for (std::size_t k = np * l / kLanes; k < np * (l + 1) / kLanes; ++k) {
+    for (std::size_t k = lane.pair_begin; k < lane.pair_end; ++k) {
       lo = std::min<std::size_t>(lo, pairs_[k].i);  // i < j
       hi = std::max<std::size_t>(hi, pairs_[k].j + 1);
     }
-    for (std::size_t k = nw * l / kLanes; k < nw * (l + 1) / kLanes; ++k) {
-      lo = std::min<std::size_t>(lo, wall_candidates_[k].i);
-      hi = std::max<std::size_t>(hi, wall_candidates_[k].i + 1);
-    }
+    for (const auto& [k0, k1] : lane.wall_runs)
+      for (std::size_t k = k0; k < k1; ++k) {
+        lo = std::min<std::size_t>(lo, wall_candidates_[k].i);
+        hi = std::max<std::size_t>(hi, wall_candidates_[k].i + 1);
+      }
     lane.lo = std::min(lo, hi);
     lane.hi = hi;
   }
@@ -82,7 +109,7 @@ struct ContactBlock {
 };
 
 template <TangentialModel Model, bool Plain, bool Energy, bool Observe>
-void Simulation::force_lane(int lane, Lane& out) {
+void Simulation::force_lane(Lane& out) {
   // Each lane accumulates into its own particle-major buffer (6 doubles a particle: one cache
   // line to update per contact side); the shares of pairs and wall contacts are fixed, so the
   // sums do not depend on how many threads run the lanes.
@@ -111,9 +138,7 @@ void Simulation::force_lane(int lane, Lane& out) {
     a[0] += f.x; a[1] += f.y; a[2] += f.z;
     a[3] += t.x; a[4] += t.y; a[5] += t.z;
   };
-  const std::size_t np = pairs_.size(), nw = wall_candidates_.size();
-  const std::size_t p0 = np * lane / kLanes, p1 = np * (lane + 1) / kLanes;
-  const std::size_t w0 = nw * lane / kLanes, w1 = nw * (lane + 1) / kLanes;
+  const std::size_t p0 = out.pair_begin, p1 = out.pair_end;
   const auto t_pairs = timing_ ? Clock::now() : Clock::time_point{};
   double elastic = 0.0, max_overlap = 0.0;
   std::size_t contacts = 0;
@@ -321,17 +346,13 @@ void Simulation::force_lane(int lane, Lane& out) {
       contacts += n;
     }
   };
-  for (std::size_t k0 = w0; k0 < w1;) {
-    // A run of candidates of one wall (they are sorted by wall).
-    std::size_t k1 = k0 + 1;
-    while (k1 < w1 && cand[k1].wall == cand[k0].wall) ++k1;
+  for (const auto& [k0, k1] : out.wall_runs) {  // each a run of one wall's candidates
     const auto* sw = std::get_if<SphereWall>(&walls_[cand[k0].wall]);
     if (Plain && !Observe && !wall_fault && sw) {
       sphere_wall_run(k0, k1, *sw);
     } else {
       for (std::size_t k = k0; k < k1; ++k) wall_contact(k);
     }
-    k0 = k1;
   }
   out.elastic = elastic;
   out.max_overlap = max_overlap;
@@ -340,9 +361,9 @@ void Simulation::force_lane(int lane, Lane& out) {
 }
 
 template <TangentialModel Model, bool Plain>
-void Simulation::dispatch(int l, Lane& lane) {
-  if (observer_) track_energy_ ? force_lane<Model, Plain, true, true>(l, lane) : force_lane<Model, Plain, false, true>(l, lane);
-  else track_energy_ ? force_lane<Model, Plain, true, false>(l, lane) : force_lane<Model, Plain, false, false>(l, lane);
+void Simulation::dispatch(Lane& lane) {
+  if (observer_) track_energy_ ? force_lane<Model, Plain, true, true>(lane) : force_lane<Model, Plain, false, true>(lane);
+  else track_energy_ ? force_lane<Model, Plain, true, false>(lane) : force_lane<Model, Plain, false, false>(lane);
 }
 
 void Simulation::prepare_lanes() {
@@ -417,9 +438,9 @@ void Simulation::run_lane(int l) {
   reset_lane_totals(lane);  // by the lane's own thread: no serial section for it
   const bool plain = KernelConstants(law_.parameters(), 0.0, 0.0).plain();
   if (law_.parameters().tangential == TangentialModel::cundall_strack)
-    plain ? dispatch<TangentialModel::cundall_strack, true>(l, lane) : dispatch<TangentialModel::cundall_strack, false>(l, lane);
+    plain ? dispatch<TangentialModel::cundall_strack, true>(lane) : dispatch<TangentialModel::cundall_strack, false>(lane);
   else
-    plain ? dispatch<TangentialModel::literal_sign, true>(l, lane) : dispatch<TangentialModel::literal_sign, false>(l, lane);
+    plain ? dispatch<TangentialModel::literal_sign, true>(lane) : dispatch<TangentialModel::literal_sign, false>(lane);
 }
 
 void Simulation::finish_lanes() {

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # `tumbler run` killed with SIGKILL at a random moment after its first checkpoint, then resumed,
 # must end bit for bit where an uninterrupted run ends; the killed run must leave no file that
-# looks complete. Usage: resume_after_kill.sh TUMBLER CASE
+# looks complete. With RESUME_CASE (the same case but for the cost-only keys, skin_mm and threads)
+# the resumed part runs with those: it must still end bit for bit where CASE alone ends.
+# Usage: resume_after_kill.sh TUMBLER CASE [RESUME_CASE]
 set -euo pipefail
-tumbler=$1 case=$2
+tumbler=$1 case=$2 resume_case=${3:-$2}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -20,8 +22,20 @@ echo "killed after the first checkpoint + ${delay} s"
 [ ! -e "$work/b.h5" ] || { echo "FAIL: the killed run left a complete-looking b.h5"; exit 1; }
 h5dump -a /complete "$work/b.h5.partial" | grep -q "(0): 0" || { echo "FAIL: partial file not marked incomplete"; exit 1; }
 
-"$tumbler" run "$case" --out "$work/b.h5" --resume --quiet --no-pictures > "$work/b2.log"
+# Any other change is refused, and the partial run is left as it was.
+sed 's/^restitution = .*/restitution = 0.8/' "$case" > "$work/other.toml"
+before=$(md5sum < "$work/b.h5.partial")
+if "$tumbler" run "$work/other.toml" --out "$work/b.h5" --resume --quiet --no-pictures > "$work/other.log" 2>&1; then
+  echo "FAIL: a resume with another restitution was accepted"; exit 1
+fi
+grep -q "differs from the case this run was started with" "$work/other.log" || { echo "FAIL: unclear refusal:"; cat "$work/other.log"; exit 1; }
+[ "$(md5sum < "$work/b.h5.partial")" == "$before" ] || { echo "FAIL: the refused resume changed the partial file"; exit 1; }
+
+"$tumbler" run "$resume_case" --out "$work/b.h5" --resume --quiet --no-pictures > "$work/b2.log"
 h5dump -a /complete "$work/b.h5" | grep -q "(0): 1" || { echo "FAIL: resumed file not complete"; exit 1; }
+if [ "$resume_case" != "$case" ]; then
+  grep -q "resuming with skin" "$work/b2.log" || { echo "FAIL: the resumed run did not take the new skin"; cat "$work/b2.log"; exit 1; }
+fi
 # The drift tables and averaged trajectories are checked too where the run wrote them.
 groups=(/series /snapshots /profiles)
 for g in /drift /drift_early /drift_late /trajectories /trajectory_starts; do

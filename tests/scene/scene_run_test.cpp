@@ -136,3 +136,28 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalOnOneAndTwoThreads) {
     ASSERT_EQ(ends[0].wy[i], ends[1].wy[i]) << i;
   }
 }
+
+TEST(TumblerScene, TrajectoryIsBitIdenticalForAnySkin) {
+  // The skin changes only which non-touching pairs are listed and when the list is rebuilt; the
+  // lanes split the particles, not the list, so no floating-point sum may change (a split at
+  // half the pair list, as before session 4, fails this on both walls).
+  for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
+    auto c = ci_case(wall);
+    std::vector<dem::Particles> ends;
+    std::vector<std::uint64_t> rebuilds;
+    for (double skin : {0.1e-3, 0.8e-3}) {
+      c.skin = skin;
+      auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
+      sim.run(3000);
+      ends.push_back(sim.particles());
+      rebuilds.push_back(sim.rebuilds());
+    }
+    EXPECT_GT(rebuilds[0], 2 * rebuilds[1]);  // the two lists really differ
+    ASSERT_EQ(ends[0].size(), ends[1].size());
+    for (std::size_t i = 0; i < ends[0].size(); ++i) {
+      ASSERT_EQ(ends[0].x[i], ends[1].x[i]) << i;
+      ASSERT_EQ(ends[0].z[i], ends[1].z[i]) << i;
+      ASSERT_EQ(ends[0].wy[i], ends[1].wy[i]) << i;
+    }
+  }
+}

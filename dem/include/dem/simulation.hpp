@@ -5,6 +5,7 @@
 // histories are stored beside the neighbour list and carried across rebuilds by pair identity.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <exception>
 #include <iosfwd>
@@ -85,6 +86,9 @@ class Simulation {
   // refuses an unstable step like the constructor.
   void set_contact(const ContactParameters& contact, double dt);
   void set_energy_tracking(bool on) { track_energy_ = on; }
+  // What changes only the cost, never a bit of the trajectory (tests/scene: any skin, any
+  // thread count): a resumed run may take new values. A new skin rebuilds the list now.
+  void set_cost_settings(double skin, int threads);
   const EnergyLedger& energy_ledger() const { return ledger_; }
   void set_timing(bool on) { timing_ = on; }
   const StepTimers& timers() const { return timers_; }
@@ -145,9 +149,9 @@ class Simulation {
                  double dt, double cos_a, double sin_a, double limit2);
   std::vector<char> moved_flags_;  // per thread, this step
   void mark_active_fixed();
-  // The force loop runs in a fixed number of lanes, each over a fixed share of the pairs and
-  // wall contacts with its own accumulators, summed in lane order: bit-identical results on any
-  // number of threads.
+  // The force loop runs in a fixed number of lanes, each over the contacts of a fixed share of
+  // the particles with its own accumulators, summed in lane order: bit-identical results on any
+  // number of threads and with any skin.
   static constexpr int kLanes = 2;
   struct Lane {
     std::vector<double> force;  // 6 N, particle-major: fx, fy, fz, tx, ty, tz of i at 6 i
@@ -157,15 +161,17 @@ class Simulation {
     double pair_seconds = 0.0, wall_seconds = 0.0;  // this call's, when timing is on
     std::shared_ptr<ContactBlock> block;             // the pair loop's scratch
     std::size_t lo = 0, hi = 0;                      // particles [lo, hi) this lane touches
+    std::size_t pair_begin = 0, pair_end = 0;        // its pairs, in the list
+    std::vector<std::array<std::size_t, 2>> wall_runs;  // its wall candidates, one run per wall
   };
   std::vector<Lane> lanes_;
   // The lanes' buffers are +0 between steps: the reduction zeroes what it has read, so no lane
   // clears its buffer before it adds (false after a run that threw part-way).
   bool lane_buffers_clean_ = true;
   template <TangentialModel Model, bool Plain, bool Energy, bool Observe>
-  void force_lane(int lane, Lane& out);
+  void force_lane(Lane& out);
   template <TangentialModel Model, bool Plain>
-  void dispatch(int lane, Lane& out);
+  void dispatch(Lane& out);
   void prepare_lanes();
   void reduce_forces(std::size_t begin, std::size_t end);
   void run_lane(int lane);
