@@ -4,13 +4,15 @@
 # together, each chunk resuming from the last one's checkpoint; JOBS runs at a time, one
 # thread each. Safe to kill at any moment and to start again (in the next session): a finished
 # case is skipped, an unfinished one resumes.
-#   scripts/study.sh [CHUNK_SECONDS] [JOBS]        (default 1200 and 1)
+#   scripts/study.sh [CHUNK_SECONDS] [JOBS] [PATTERN]   (default 1200, 1 and '*': all cases;
+#   e.g. '*-f30-*' advances only the 30 % scenes)
 # Outputs in out/study/; blind predictions from the early drift windows:
 # scripts/blind-predictions.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 chunk=${1:-1200}
 jobs=${2:-1}
+pattern=${3:-*}
 mkdir -p out/study
 # Background priority that holds: with autogroup scheduling (Linux's default on a desktop
 # kernel, and on ours) `nice` acts only within the session's group, and a study started from
@@ -19,7 +21,8 @@ mkdir -p out/study
 echo 19 >/proc/self/autogroup 2>/dev/null || true
 # A private copy of the binary: a rebuild in the work tree never swaps it under a running study.
 cp build/release/app/tumbler out/study/tumbler
-cases=(cases/study/*.toml)
+cases=(cases/study/$pattern.toml)
+[[ -f ${cases[0]} ]] || { echo "no case matches cases/study/$pattern.toml" >&2; exit 1; }
 # Worker w takes cases w, w + JOBS, ...: each loops over its share until all of it is done.
 worker() {
   local w=$1
