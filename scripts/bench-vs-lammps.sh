@@ -3,7 +3,8 @@
 # `tumbler bench --scene scaled-smooth` and LAMMPS's bench.in (pair granular + wall/gran/region)
 # and bench_hh.in (gran/hooke/history), from the same settled bed, back to back and alternating,
 # ROUNDS times each, on 1 thread / 1 rank and 2 threads / 2 MPI ranks. Prints every measurement,
-# the medians and the ratios of medians (ours / LAMMPS).
+# the medians and the ratios of medians (ours / LAMMPS). Ours also runs without the energy
+# ledger (`--no-energy`), the work LAMMPS does: its decks keep no dissipation ledger.
 #
 # Hold the build lock for the whole session so that nothing else runs beside it:
 #   flock /tmp/tumbler-build.lock bash scripts/bench-vs-lammps.sh [--rounds 5] [--steps 10000]
@@ -42,8 +43,8 @@ echo "# scratch folder $scratch; $rounds rounds of $steps steps; LAMMPS $(lmp -h
 
 results="$scratch/results.txt"
 : > "$results"
-ours() {  # threads -> particle-steps/s
-  "$tumbler" bench --scene scaled-smooth --steps "$steps" --threads "$1" --repeat 1 \
+ours() {  # threads [--no-energy] -> particle-steps/s
+  "$tumbler" bench --scene scaled-smooth --steps "$steps" --threads "$1" --repeat 1 ${2:-} \
     --bed-data "$scratch/settled_R0.035.data" --json 2>/dev/null |
     sed -n 's/.*"particle_steps_per_second": \([0-9.e+-]*\).*/\1/p'
 }
@@ -60,10 +61,11 @@ lammps() {  # deck ranks tag -> particle-steps/s from "Loop time of X on P procs
 for t in $threads_list; do
   for ((k = 1; k <= rounds; ++k)); do
     a=$(ours "$t")
+    e=$(ours "$t" --no-energy)
     b=$(lammps bench.in "$t" "granular.t$t.$k")
     c=$(lammps bench_hh.in "$t" "hh.t$t.$k")
-    printf "threads/ranks %d round %d: tumbler %.4g  lammps-granular %.4g  lammps-hooke-history %.4g\n" "$t" "$k" "$a" "$b" "$c"
-    printf "%d tumbler %s\n%d granular %s\n%d hh %s\n" "$t" "$a" "$t" "$b" "$t" "$c" >> "$results"
+    printf "threads/ranks %d round %d: tumbler %.4g  tumbler-no-ledger %.4g  lammps-granular %.4g  lammps-hooke-history %.4g\n" "$t" "$k" "$a" "$e" "$b" "$c"
+    printf "%d tumbler %s\n%d noledger %s\n%d granular %s\n%d hh %s\n" "$t" "$a" "$t" "$e" "$t" "$b" "$t" "$c" >> "$results"
   done
 done
 
@@ -83,9 +85,12 @@ ts = sorted({t for t, _ in v})
 print(f"{'threads/ranks':>13} {'tumbler':>11} {'granular':>11} {'hooke/hist':>11} {'ours/gran':>9} {'ours/hh':>8} {'ns/ps/core':>10}")
 med = {k: st.median(x) for k, x in v.items()}
 for t in ts:
-    a, b, c = med[(t, 'tumbler')], med[(t, 'granular')], med[(t, 'hh')]
-    print(f"{t:>13} {a:>11.4g} {b:>11.4g} {c:>11.4g} {a/b:>9.3f} {a/c:>8.3f} {1e9*t/a:>10.1f}")
+    b, c = med[(t, 'granular')], med[(t, 'hh')]
+    for code, name in (('tumbler', 'tumbler'), ('noledger', 'no ledger')):
+        a = med[(t, code)]
+        print(f"{t:>13} {a:>11.4g} {b:>11.4g} {c:>11.4g} {a/b:>9.3f} {a/c:>8.3f} {1e9*t/a:>10.1f}  {name}")
 if 1 in ts and 2 in ts:
-    for code, name in (('tumbler', 'tumbler'), ('granular', 'LAMMPS granular'), ('hh', 'LAMMPS hooke/history')):
+    for code, name in (('tumbler', 'tumbler'), ('noledger', 'tumbler without the energy ledger'),
+                       ('granular', 'LAMMPS granular'), ('hh', 'LAMMPS hooke/history')):
         print(f"parallel efficiency on 2 {name}: {med[(2, code)] / (2 * med[(1, code)]):.3f}")
 PY
