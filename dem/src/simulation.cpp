@@ -268,7 +268,7 @@ void Simulation::run(std::uint64_t steps) {
       }
       if (timing && t == 0) tc = Clock::now();
       try {
-        for (int l = t; l < kLanes; l += nt) run_lane(l);
+        for (int l = t; l < kLanes; l += nt) run_lane(l, step + 1 == steps);
       } catch (...) {
 #pragma omp critical(dem_run_failure)
         if (!lane_failure) lane_failure = std::current_exception();

@@ -50,6 +50,11 @@ void Simulation::refresh_pair_constants() {
   lanes_[0].pair_begin = 0;
   lanes_[0].pair_end = lanes_[1].pair_begin = pair_cut;
   lanes_[1].pair_end = pairs_.size();
+  for (auto& lane : lanes_) {
+    lane.wall_pairs = false;
+    for (std::size_t k = lane.pair_begin; k < lane.pair_end && !lane.wall_pairs; ++k)
+      lane.wall_pairs = pair_constants_[k].fixed_side != 0;
+  }
   // Wall candidates are sorted by wall, then particle: each lane takes part of each wall's run.
   for (auto& lane : lanes_) lane.wall_runs.clear();
   const std::size_t nw = wall_candidates_.size();
@@ -139,6 +144,10 @@ void Simulation::force_lane(Lane& out) {
     a[3] += t.x; a[4] += t.y; a[5] += t.z;
   };
   const std::size_t p0 = out.pair_begin, p1 = out.pair_end;
+  const bool wall_pairs = out.wall_pairs;
+  // The elastic energy and the largest overlap are read only after the last step of a run():
+  // worked out only then (loop-invariant, so the loops are unswitched).
+  const bool diagnostics = out.diagnostics;
   const auto t_pairs = timing_ ? Clock::now() : Clock::time_point{};
   double elastic = 0.0, max_overlap = 0.0;
   std::size_t contacts = 0;
@@ -196,21 +205,26 @@ void Simulation::force_lane(Lane& out) {
       B.tix[c] = ti.x; B.tiy[c] = ti.y; B.tiz[c] = ti.z;
       B.tjx[c] = tj.x; B.tjy[c] = tj.y; B.tjz[c] = tj.z;
       const double kn = m_eff * w0sq;
-      B.elastic[c] = 0.5 * kn * overlap * overlap + 0.5 * ks_ratio * kn * norm2(zeta);
-      B.overlap_rel[c] = overlap / reach;
+      if (diagnostics) {
+        B.elastic[c] = 0.5 * kn * overlap * overlap + 0.5 * ks_ratio * kn * norm2(zeta);
+        B.overlap_rel[c] = overlap / reach;
+      }
       if constexpr (Energy) {
         // As account(): dashpot 2γ m v_n² dt; friction −F_t·V_t dt − Δ(½ k_s |ζ|²).
         const double vn = dot(vel, nrm);
         B.dashpot[c] = 2.0 * gamma * m_eff * vn * vn * dt;
         const double ks = ks_ratio * m_eff * w0sq;
         B.friction[c] = -dot(ft, vel - vn * nrm) * dt - 0.5 * ks * (norm2(zeta) - norm2(old));
-        // A wall particle's contact point moves with the rigid wall: ω × r_c.
-        const bool i_fixed = pc[k].fixed_side == 1;
-        const double a = i_fixed ? ai : aj;
-        const Vec3 vf = select(i_fixed, vi, vj), wf = select(i_fixed, wi, wj);
-        const Vec3 vwall = vf + cross(wf, (i_fixed ? -a : a) * nrm);
-        const Vec3 force_on_free = select(i_fixed, -force, force);
-        B.wall_work[c] = dot(force_on_free, vwall) * dt;
+        // A wall particle's contact point moves with the rigid wall: ω × r_c. Skipped in a lane
+        // without wall particles (loop-invariant: the compiler unswitches it).
+        if (wall_pairs) {
+          const bool i_fixed = pc[k].fixed_side == 1;
+          const double a = i_fixed ? ai : aj;
+          const Vec3 vf = select(i_fixed, vi, vj), wf = select(i_fixed, wi, wj);
+          const Vec3 vwall = vf + cross(wf, (i_fixed ? -a : a) * nrm);
+          const Vec3 force_on_free = select(i_fixed, -force, force);
+          B.wall_work[c] = dot(force_on_free, vwall) * dt;
+        }
       }
       if constexpr (Observe) {
         B.nx[c] = nrm.x; B.ny[c] = nrm.y; B.nz[c] = nrm.z; B.overlap[c] = overlap;
@@ -226,12 +240,14 @@ void Simulation::force_lane(Lane& out) {
       const Vec3 f{B.fx[c], B.fy[c], B.fz[c]};
       add_force(i, f, {B.tix[c], B.tiy[c], B.tiz[c]});
       add_force(j, -f, {B.tjx[c], B.tjy[c], B.tjz[c]});
-      elastic += B.elastic[c];
-      max_overlap = std::max(max_overlap, B.overlap_rel[c]);
+      if (diagnostics) {
+        elastic += B.elastic[c];
+        max_overlap = std::max(max_overlap, B.overlap_rel[c]);
+      }
       if constexpr (Energy) {
         out.ledger.dashpot += B.dashpot[c];
         out.ledger.friction += B.friction[c];
-        if (pc[k].fixed_side) out.ledger.wall_work += B.wall_work[c];
+        if (wall_pairs && pc[k].fixed_side) out.ledger.wall_work += B.wall_work[c];
       }
       if constexpr (Observe)
         observer_->on_contact({false, i, j, {B.nx[c], B.ny[c], B.nz[c]}, B.overlap[c],
@@ -321,8 +337,10 @@ void Simulation::force_lane(Lane& out) {
         B.fx[c] = force.x; B.fy[c] = force.y; B.fz[c] = force.z;
         B.tix[c] = torque.x; B.tiy[c] = torque.y; B.tiz[c] = torque.z;
         const double kn = m_eff * w0sq;
-        B.elastic[c] = 0.5 * kn * overlap * overlap + 0.5 * ks_ratio * kn * norm2(zeta);
-        B.overlap_rel[c] = overlap / (2.0 * rad[i]);
+        if (diagnostics) {
+          B.elastic[c] = 0.5 * kn * overlap * overlap + 0.5 * ks_ratio * kn * norm2(zeta);
+          B.overlap_rel[c] = overlap / (2.0 * rad[i]);
+        }
         if constexpr (Energy) {
           const double vn = dot(vel, nrm);
           B.dashpot[c] = 2.0 * gamma * m_eff * vn * vn * dt;
@@ -340,8 +358,10 @@ void Simulation::force_lane(Lane& out) {
           out.ledger.wall_work += B.wall_work[c];
         }
         add_force(cand[k].i, {B.fx[c], B.fy[c], B.fz[c]}, {B.tix[c], B.tiy[c], B.tiz[c]});
-        elastic += B.elastic[c];
-        max_overlap = std::max(max_overlap, B.overlap_rel[c]);
+        if (diagnostics) {
+          elastic += B.elastic[c];
+          max_overlap = std::max(max_overlap, B.overlap_rel[c]);
+        }
       }
       contacts += n;
     }
@@ -433,8 +453,9 @@ void Simulation::reduce_forces(std::size_t begin, std::size_t end) {
   }
 }
 
-void Simulation::run_lane(int l) {
+void Simulation::run_lane(int l, bool diagnostics) {
   Lane& lane = lanes_[static_cast<std::size_t>(l)];
+  lane.diagnostics = diagnostics;
   reset_lane_totals(lane);  // by the lane's own thread: no serial section for it
   const bool plain = KernelConstants(law_.parameters(), 0.0, 0.0).plain();
   if (law_.parameters().tangential == TangentialModel::cundall_strack)

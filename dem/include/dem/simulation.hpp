@@ -114,10 +114,12 @@ class Simulation {
   // z = 0 along −gravity), elastic (normal ½k_nδ² and tangential ½k_s|ζ|² springs).
   double kinetic_energy() const { return p_.kinetic_energy(); }
   double potential_energy() const;
+  // The elastic energy and the largest overlap are those of the last step of run() (the other
+  // steps do not work them out).
   double elastic_energy() const { return elastic_; }
   double mechanical_energy() const { return kinetic_energy() + potential_energy() + elastic_; }
   std::size_t contact_count() const { return contacts_; }
-  double max_overlap() const { return max_overlap_; }  // largest δ/(r_i + r_j) this step
+  double max_overlap() const { return max_overlap_; }  // largest δ/(r_i + r_j)
 
   // Forces for the current state (done at construction). After editing particles' positions or
   // velocities call it again; after editing masses or fixed flags, the per-pair constants are
@@ -162,6 +164,8 @@ class Simulation {
     std::shared_ptr<ContactBlock> block;             // the pair loop's scratch
     std::size_t lo = 0, hi = 0;                      // particles [lo, hi) this lane touches
     std::size_t pair_begin = 0, pair_end = 0;        // its pairs, in the list
+    bool wall_pairs = false;                         // some of them touch a wall particle
+    bool diagnostics = true;                         // this step: elastic energy, largest overlap
     std::vector<std::array<std::size_t, 2>> wall_runs;  // its wall candidates, one run per wall
   };
   std::vector<Lane> lanes_;
@@ -174,7 +178,7 @@ class Simulation {
   void dispatch(Lane& out);
   void prepare_lanes();
   void reduce_forces(std::size_t begin, std::size_t end);
-  void run_lane(int lane);
+  void run_lane(int lane, bool diagnostics = true);
   void reset_lane_totals();
   static void reset_lane_totals(Lane& l);
   void finish_lanes();
