@@ -36,6 +36,12 @@ void add_bench_command(CLI::App& root) {
   cmd->add_option("--settle", o->settle,
                   "loose scene: settle the bed by dem::settle for this many seconds first, so that it has contacts "
                   "(0: not settled)")->capture_default_str();
+  cmd->add_option("--resort", o->resort_every,
+                  "steps between spatial re-sorts of the particles (0: never; default: the scenes' setting)");
+  cmd->add_flag("--shuffle", o->shuffle,
+                "shuffle the particles' memory order at the start of rotation (a long run's decayed order)");
+  cmd->add_flag("--order-study", o->order_study,
+                "after the warm-up, log the cost as built, shuffled and re-sorted (--steps, --repeat each)");
   cmd->add_flag("--json", *json, "print the result as JSON on stdout");
   cmd->callback([o, json] {
     const auto r = dem::run_bench(*o, std::cerr);

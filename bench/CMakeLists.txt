@@ -10,3 +10,7 @@ target_link_libraries(reduced_bench PRIVATE reduced benchmark::benchmark tumbler
 add_executable(dem_kernels_bench dem_kernels_bench.cpp)
 target_link_libraries(dem_kernels_bench PRIVATE dem benchmark::benchmark tumbler_warnings)
 target_compile_definitions(dem_kernels_bench PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Periodic re-sort: how fast a re-sorted run leaves the unsorted one, against seed-to-seed noise.
+add_executable(resort_divergence resort_divergence.cpp)
+target_link_libraries(resort_divergence PRIVATE dem tumbler_warnings)

@@ -5,6 +5,7 @@ add_library(dem
   src/cell_list.cpp
   src/simulation.cpp
   src/simulation_forces.cpp
+  src/simulation_order.cpp
   # the tumbler scene
   src/rough_wall.cpp
   src/filling.cpp

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <istream>
 #include <map>
+#include <numeric>
+#include <random>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -179,6 +181,45 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 }
 }  // namespace
 
+namespace {
+// ns per particle-step (median of the repeats) in three memory orders of the same bed: as it is
+// (built sorted by x, then the warm-up), shuffled (a long run's decayed order), re-sorted by
+// Simulation::resort (timed). Re-sorting is off while measuring; the bed moves on between them.
+void order_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std::ostream& log) {
+  const std::uint64_t every = sim.settings().resort_every;
+  sim.set_resort_every(0);
+  log << "bench: order study starts\n" << std::flush;
+  const auto measure = [&](const char* label) {
+    std::vector<double> ns;
+    for (int k = 0; k < o.repeat; ++k) {
+      const auto t0 = Clock::now();
+      sim.run(o.steps);
+      ns.push_back(1e9 * since(t0) * o.threads / (static_cast<double>(nfree) * static_cast<double>(o.steps)));
+    }
+    std::sort(ns.begin(), ns.end());
+    log << "bench: order " << label
+        << fmt(": %.1f ns/particle-step (median of %.0f; min %.1f,", ns[ns.size() / 2], static_cast<double>(ns.size()), ns.front())
+        << fmt(" max %.1f)\n", ns.back()) << std::flush;
+  };
+  measure("as-built");
+  std::vector<std::size_t> order(sim.particles().size()), free;
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  for (std::size_t i = 0; i < order.size(); ++i)
+    if (!sim.particles().fixed(i)) free.push_back(i);
+  std::vector<std::size_t> to = free;
+  std::shuffle(to.begin(), to.end(), std::mt19937_64(12345));
+  for (std::size_t k = 0; k < free.size(); ++k) order[free[k]] = to[k];
+  sim.reorder(order);
+  measure("shuffled");
+  const auto t0 = Clock::now();
+  sim.resort();
+  log << fmt("bench: one re-sort of the shuffled bed: %.4g s\n", since(t0));
+  measure("re-sorted");
+  log << "bench: order study ends\n" << std::flush;
+  sim.set_resort_every(every);
+}
+}  // namespace
+
 BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   if (o.steps == 0) throw std::invalid_argument("--steps must be > 0");
   if (!(o.settle >= 0.0)) throw std::invalid_argument("--settle must be >= 0");
@@ -250,12 +291,25 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   }
   rss0 = rss_bytes();
   Simulation sim = build_scene(c, std::move(bed));
+  if (o.resort_every >= 0) sim.set_resort_every(static_cast<std::uint64_t>(o.resort_every));
   if (o.scene == "paper-smooth" || (o.scene == "loose" && o.settle > 0.0)) {
     log << "bench: settling " << sim.particles().size() << " particles for " << c.settle_time << " s ...\n";
     settle(sim, c);
   }
   start_rotation(sim, c);
   sim.set_energy_tracking(o.energy);
+  if (o.shuffle) {  // a fixed shuffle of the free slots (fixed particles keep theirs)
+    std::vector<std::size_t> order(sim.particles().size()), free;
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    for (std::size_t i = 0; i < order.size(); ++i)
+      if (!sim.particles().fixed(i)) free.push_back(i);
+    std::vector<std::size_t> to = free;
+    std::shuffle(to.begin(), to.end(), std::mt19937_64(12345));
+    for (std::size_t k = 0; k < free.size(); ++k) order[free[k]] = to[k];
+    sim.reorder(order);
+    desc += "; memory order shuffled at the start of rotation";
+  }
+  desc += "; re-sort every " + std::to_string(sim.settings().resort_every) + " steps";
   const Particles& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i) (p.fixed(i) ? r.fixed : r.particles) += 1;
 
@@ -271,6 +325,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   const std::uint64_t warmup = o.warmup >= 0 ? static_cast<std::uint64_t>(o.warmup)
                                : o.scene == "scaled-rough" ? 25000 : o.scene == "loose" ? 5000 : 2000;
   sim.run(warmup);
+  if (o.order_study) order_study(sim, o, r.particles, log);
   const double rss1 = rss_bytes();
   r.setup_seconds = since(t_setup);
   r.description = desc + "; " + std::to_string(warmup) + " warm-up steps after the start of rotation";

@@ -96,7 +96,7 @@ ObservableSeries run_ours(const CompareLammpsOptions& o, std::ostream& log) {
     s.t.push_back(t);
     s.obs.push_back(observe_tumbler(sim.particles(), set));
     s.atoms.push_back(nfree);
-    if (dump) write_lammps_dump_frame(*dump, k * every, t, sim.particles(), c.radius + 1e-3);
+    if (dump) write_lammps_dump_frame(*dump, k * every, t, sim.particles_by_id(), c.radius + 1e-3);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (k > 0 && (k % std::max<long long>(1, n / 10) == 0 || k == n)) {
       char line[200];

@@ -68,6 +68,18 @@ void PassTracker::observe(double t, const Particles& p, double omega) {
   }
 }
 
+void PassTracker::permute(const std::vector<std::size_t>& order) {
+  if (order.size() != flowing_.size()) throw std::invalid_argument("PassTracker::permute: wrong size");
+  const auto apply = [&](auto& a) {
+    auto b = a;
+    for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
+    a = std::move(b);
+  };
+  apply(flowing_);
+  apply(entry_x_);
+  apply(entry_t_);
+}
+
 std::size_t PassTracker::in_layer() const {
   std::size_t n = 0;
   for (auto f : flowing_) n += f;

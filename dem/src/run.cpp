@@ -230,7 +230,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     }
     if (!o.bed_out.empty()) {
       std::ofstream f(o.bed_out + ".tmp");
-      write_bed(f, sim->particles());
+      write_bed(f, sim->particles_by_id());
       f.close();
       fs::rename(o.bed_out + ".tmp", o.bed_out);
       log << "settled bed written to " << o.bed_out << "\n";
@@ -304,10 +304,21 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       next = std::min(next, (k / every_k + 1) * every_k);
     return next;
   };
+  // The tracker and the averager hold per-particle state in the simulation's slot order: after
+  // a re-sort (Simulation::resorts) they take the same permutation.
+  std::vector<std::uint32_t> ids_seen = S.ids();
+  std::uint64_t resorts_seen = S.resorts();
   for (std::uint64_t k = start_step; k < total;) {
     const std::uint64_t next = next_due(k);
     S.run(next - k);
     k = next;
+    if (S.resorts() != resorts_seen) {
+      const auto order = S.permutation_since(ids_seen);
+      tracker.permute(order);
+      traj.permute(order);
+      ids_seen = S.ids();
+      resorts_seen = S.resorts();
+    }
     if (k % k_series == 0 || k == total) {
       if (!state_is_finite(S.particles()))
         throw std::runtime_error("non-finite particle state at t = " + std::to_string(tk(k)) +
@@ -331,7 +342,9 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       const auto prof = axial_profile(S.particles(), planes);
       file->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
     }
-    if (k % k_snap == 0) file->write_snapshot(S.steps(), tk(k), S.particles(), free_particles_only());
+    if (k % k_snap == 0)  // in original-id order: the snapshots keep their layout
+      file->write_snapshot(S.steps(), tk(k), S.resorts() ? S.particles_by_id() : S.particles(),
+                           free_particles_only());
     const auto now = Clock::now();
     if (o.progress && std::chrono::duration<double>(now - last_progress).count() > 2.0) {
       const double el = std::chrono::duration<double>(now - wall0).count();

@@ -24,6 +24,7 @@ SimulationSettings settings_of(const Case& c) {
   s.friction_fixed = c.mu_wall;  // particles against rough-wall particles
   s.threads = c.threads;
   s.skin = c.skin > 0.0 ? c.skin : 0.1 * c.small.diameter;
+  s.resort_every = kSceneResortEvery;
   return s;
 }
 
@@ -136,9 +137,9 @@ std::string describe_scene(const Case& c, const Simulation& sim) {
                   k.name, k.m, law.normal_stiffness(k.m), 2 * law.gamma() * k.m);
     o << line;
   }
-  std::snprintf(line, sizeof line, "  dt = %.4g s = tc/%.4g (stable bound tc/%.3g), skin %.3g mm\n",
+  std::snprintf(line, sizeof line, "  dt = %.4g s = tc/%.4g (stable bound tc/%.3g), skin %.3g mm, re-sort every %llu steps\n",
                 sim.settings().dt, c.dt_ratio, c.contact.collision_time / law.stable_time_step(),
-                sim.settings().skin * 1e3);
+                sim.settings().skin * 1e3, static_cast<unsigned long long>(sim.settings().resort_every));
   o << line;
   return o.str();
 }

@@ -42,6 +42,8 @@ Simulation::Simulation(Particles particles, const ContactParameters& contact,
         fmt(contact.collision_time / bound));
   if (!(s_.skin >= 0.0))
     throw std::invalid_argument("skin = " + fmt(s_.skin) + " m: must be >= 0");
+  ids_.resize(p_.size());
+  for (std::size_t k = 0; k < ids_.size(); ++k) ids_[k] = static_cast<std::uint32_t>(k);
   rebuild();
   compute_forces();
 }
@@ -198,6 +200,18 @@ std::pair<std::size_t, std::size_t> share(std::size_t n, int t, int threads) {
 }  // namespace
 
 void Simulation::run(std::uint64_t steps) {
+  // run_steps(a) then run_steps(b) is run_steps(a + b) to the bit, so the re-sorts can cut the
+  // run anywhere.
+  const std::uint64_t every = s_.resort_every;
+  while (steps > 0) {
+    const std::uint64_t m = every > 0 ? std::min(steps, every - steps_ % every) : steps;
+    run_steps(m);
+    steps -= m;
+    if (every > 0 && steps_ % every == 0) resort();
+  }
+}
+
+void Simulation::run_steps(std::uint64_t steps) {
   // One parallel region for all the steps (waking threads costs more than a step's integration
   // in a VM), with two barriers a step (after the drift, after the forces) and a serial section
   // only for the rare rebuild. The second half-kick of one step and the first half-kick and
@@ -422,6 +436,20 @@ namespace dem {
 
 namespace {
 constexpr std::uint64_t kMagic = 0x31544b4843534454ULL;  // "TDSCHKT1"
+// The extension before the end marker (absent from checkpoints written before the re-sort):
+// version, resort_every, resorts, ids. Without it: ids in slot order, resort_every = 0, so an
+// old run resumes exactly as the old code would have continued it.
+constexpr std::uint64_t kOrderTag = 0x31445244524f5344ULL;  // "DSORDRD1"
+constexpr std::uint64_t kOrderVersion = 1;
+
+// SimulationSettings as checkpoints before the re-sort stored it (raw bytes).
+struct StoredSettings {
+  double dt;
+  Vec3 gravity;
+  double friction, friction_fixed, skin;
+  int threads;
+};
+static_assert(sizeof(StoredSettings) == 64);
 
 using binary::get;
 using binary::get_vec;
@@ -437,7 +465,7 @@ void Simulation::save(std::ostream& o) const {
     put_vec(o, *a);
   put_vec(o, p_.species);
   put(o, law_.parameters());
-  put(o, s_);
+  put(o, StoredSettings{s_.dt, s_.gravity, s_.friction, s_.friction_fixed, s_.skin, s_.threads});
   put(o, static_cast<std::uint64_t>(walls_.size()));
   for (const auto& w : walls_) {
     put(o, static_cast<std::uint8_t>(w.index()));
@@ -465,6 +493,11 @@ void Simulation::save(std::ostream& o) const {
   put(o, elastic_);
   put(o, max_overlap_);
   put(o, contacts_);
+  put(o, kOrderTag);
+  put(o, kOrderVersion);
+  put(o, s_.resort_every);
+  put(o, resorts_);
+  put_vec(o, ids_);
   put(o, kMagic);
 }
 
@@ -480,7 +513,15 @@ void Simulation::load(std::istream& in) {
   ContactParameters cp;
   get(in, cp);
   law_ = ContactLaw(cp);
-  get(in, s_);
+  StoredSettings ss{};
+  get(in, ss);
+  s_ = SimulationSettings{};
+  s_.dt = ss.dt;
+  s_.gravity = ss.gravity;
+  s_.friction = ss.friction;
+  s_.friction_fixed = ss.friction_fixed;
+  s_.skin = ss.skin;
+  s_.threads = ss.threads;
   std::uint64_t nw = 0;
   get(in, nw);
   walls_.clear();
@@ -518,6 +559,22 @@ void Simulation::load(std::istream& in) {
   get(in, elastic_);
   get(in, max_overlap_);
   get(in, contacts_);
+  if (binary::take_tag(in, kOrderTag)) {
+    std::uint64_t version = 0;
+    get(in, version);
+    if (version != kOrderVersion)
+      throw std::runtime_error("checkpoint order section has version " + std::to_string(version) +
+                               ", this build reads " + std::to_string(kOrderVersion));
+    get(in, s_.resort_every);
+    get(in, resorts_);
+    get_vec(in, ids_);
+    if (ids_.size() != p_.size()) throw std::runtime_error("checkpoint is corrupt (particle ids)");
+  } else {
+    s_.resort_every = 0;
+    resorts_ = 0;
+    ids_.resize(p_.size());
+    for (std::size_t k = 0; k < ids_.size(); ++k) ids_[k] = static_cast<std::uint32_t>(k);
+  }
   get(in, magic);
   if (magic != kMagic) throw std::runtime_error("checkpoint is corrupt (bad end marker)");
   refresh_pair_constants();

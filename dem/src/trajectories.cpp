@@ -112,6 +112,18 @@ void TrajectoryAverager::observe(std::uint64_t tick, const Particles& p, double 
   }
 }
 
+void TrajectoryAverager::permute(const std::vector<std::size_t>& order) {
+  if (order.size() != busy_.size()) throw std::invalid_argument("TrajectoryAverager::permute: wrong size");
+  std::vector<std::uint32_t> to(order.size());
+  std::vector<std::uint8_t> busy(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    to[order[k]] = static_cast<std::uint32_t>(k);
+    busy[k] = busy_[order[k]];
+  }
+  busy_ = std::move(busy);
+  for (auto& a : active_) a.particle = to[a.particle];  // the start order (the sums') stays
+}
+
 std::vector<AveragedTrajectory> TrajectoryAverager::result() const {
   std::vector<AveragedTrajectory> out;
   for (std::size_t k = 0; k < s_.x_starts.size(); ++k)

@@ -9,3 +9,5 @@ foreach(fault gamma-sign mass-not-reduced history-not-rotated no-coulomb-cap wal
     LABEL verify TIMEOUT 600 WILL_FAIL)
 endforeach()
 tumbler_cli_test(collide_json ARGS collide --d1-mm 2 --d2-mm 4 --e 0.87 --json LABEL fast TIMEOUT 60)
+tumbler_gtest(dem_resort_test SOURCES resort_test.cpp LIBS dem LABEL fast TIMEOUT 120)
+target_compile_definitions(dem_resort_test PRIVATE TUMBLER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

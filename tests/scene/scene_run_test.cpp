@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "dem/analysis.hpp"
 #include "dem/filling.hpp"
@@ -159,5 +160,59 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalForAnySkin) {
       ASSERT_EQ(ends[0].z[i], ends[1].z[i]) << i;
       ASSERT_EQ(ends[0].wy[i], ends[1].wy[i]) << i;
     }
+  }
+}
+
+TEST(TumblerScene, ResortedTrajectoryIsBitIdenticalOnOneAndTwoThreadsAndForAnySkin) {
+  // Re-sorts at fixed step counts, by a key of positions and radii only: the schedule and the
+  // permutation are the same whatever the skin or thread count.
+  auto c = ci_case(dem::WallKind::rough);
+  struct Setup {
+    int threads;
+    double skin;
+  };
+  std::vector<dem::Particles> ends;
+  std::vector<std::vector<std::uint32_t>> ids;
+  for (const Setup s : {Setup{1, 0.1e-3}, Setup{2, 0.1e-3}, Setup{1, 0.8e-3}, Setup{2, 0.8e-3}}) {
+    c.threads = s.threads;
+    c.skin = s.skin;
+    auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
+    sim.set_resort_every(500);
+    sim.run(3000);
+    EXPECT_EQ(sim.resorts(), 6u);
+    ends.push_back(sim.particles());
+    ids.push_back(sim.ids());
+  }
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < ids[0].size(); ++k) moved += ids[0][k] != k ? 1 : 0;
+  std::size_t free = 0;
+  for (std::size_t i = 0; i < ends[0].size(); ++i) free += ends[0].fixed(i) ? 0 : 1;
+  EXPECT_GT(moved, free / 2);  // the order really changed (fixed particles keep their slots)
+  for (std::size_t r = 1; r < ends.size(); ++r) {
+    ASSERT_EQ(ids[0], ids[r]) << r;
+    for (std::size_t i = 0; i < ends[0].size(); ++i) {
+      ASSERT_EQ(ends[0].x[i], ends[r].x[i]) << r << " " << i;
+      ASSERT_EQ(ends[0].z[i], ends[r].z[i]) << r << " " << i;
+      ASSERT_EQ(ends[0].wy[i], ends[r].wy[i]) << r << " " << i;
+    }
+  }
+}
+
+TEST(TumblerScene, ResumeBetweenResortsIsBitIdentical) {
+  auto c = ci_case(dem::WallKind::smooth);
+  auto a = dem::build_scene(c, dem::fill_loose_bed(c, 5));
+  a.set_resort_every(500);
+  a.run(1300);
+  std::stringstream ckpt;
+  a.save(ckpt);
+  a.run(1000);
+  dem::Simulation b(dem::Particles{}, c.contact, dem::settings_of(c));
+  b.load(ckpt);
+  b.run(1000);
+  ASSERT_EQ(a.ids(), b.ids());
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
+    ASSERT_EQ(a.particles().vz[i], b.particles().vz[i]) << i;
+    ASSERT_EQ(a.particles().wy[i], b.particles().wy[i]) << i;
   }
 }

@@ -48,6 +48,10 @@ struct BenchOptions {
   double radius = 0.035;         // loose scene only
   double skin = 0.0;             // neighbour skin [m]; 0: the case default 0.1 d_small = 0.2 mm
   double settle = 0.0;           // loose scene: settle by dem::settle for this long first [s]
+  long long resort_every = -1;   // steps between spatial re-sorts; < 0: the scenes' default
+  bool shuffle = false;          // shuffle the free particles' memory order at the start of
+                                 // rotation (the order a long run decays to)
+  bool order_study = false;      // after the warm-up: cost as built, shuffled, re-sorted (log)
 };
 
 struct BenchRepeat {

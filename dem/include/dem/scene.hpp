@@ -3,6 +3,7 @@
 // before the measured run: settling from the loose start, then the start of rotation.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -13,8 +14,11 @@
 
 namespace dem {
 
+// Steps between spatial re-sorts of the tumbler scenes (docs/performance.md, session 4).
+inline constexpr std::uint64_t kSceneResortEvery = 2000;
+
 // The integrator settings of the case: Δt, gravity −z, friction (particles, wall particles),
-// skin (0.1 d_small when automatic), threads.
+// skin (0.1 d_small when automatic), threads, re-sort every kSceneResortEvery steps.
 SimulationSettings settings_of(const Case& c);
 
 // A simulation of the case around the given free particles; the wall is added (smooth: one

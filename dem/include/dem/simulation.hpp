@@ -66,6 +66,10 @@ struct SimulationSettings {
   double friction_fixed = 0.7;      // μ against fixed particles (the rough wall)
   double skin = 2e-4;               // neighbour-list skin [m]
   int threads = 1;                  // OpenMP threads; results do not depend on it
+  // Re-sort the free particles in space every this many steps (counted by steps(), 0 = never):
+  // at fixed steps, so the trajectory still depends on neither skin nor threads. A re-sort
+  // changes the order of force sums, hence the trajectory's last bits (docs/performance.md).
+  std::uint64_t resort_every = 0;
 };
 
 class Simulation {
@@ -100,7 +104,25 @@ class Simulation {
   void load(std::istream& in);
   std::size_t active_fixed() const { return active_fixed_; }
   void step() { run(1); }
+  // Runs the steps; re-sorts after each step whose count steps() is a multiple of resort_every.
   void run(std::uint64_t steps);
+
+  // Memory order. Slot k holds the particle of original id ids()[k] (its index at
+  // construction). reorder(order): slot k takes the particle of old slot order[k], with every
+  // per-particle array, the pair list and the histories; the physics is unchanged. resort():
+  // free particles in x-major cell order (Morton in y-z within a slab of cells 2 r_max wide),
+  // fixed particles keep their slots. resorts() counts the re-sorts, so that holders of
+  // per-particle state can tell when to remap theirs (permutation_since()).
+  const std::vector<std::uint32_t>& ids() const { return ids_; }
+  std::uint64_t resorts() const { return resorts_; }
+  void set_resort_every(std::uint64_t steps) { s_.resort_every = steps; }
+  void reorder(const std::vector<std::size_t>& order);
+  void resort();
+  std::vector<std::size_t> spatial_order() const;
+  // The particles in original-id order (output files keep their layout).
+  Particles particles_by_id() const;
+  // The order that takes per-particle state kept in the slot order `old_ids` to the current one.
+  std::vector<std::size_t> permutation_since(const std::vector<std::uint32_t>& old_ids) const;
 
   Particles& particles() { return p_; }
   const Particles& particles() const { return p_; }
@@ -130,6 +152,9 @@ class Simulation {
     Vec3 history;
   };
   void rebuild();
+  void run_steps(std::uint64_t steps);
+  std::vector<std::uint32_t> ids_;
+  std::uint64_t resorts_ = 0;
   // rebuild() in three parts, for the threads of run(): rebuild_begin() (serial: active wall
   // particles, cell binning), cells_.find_part(k) into part_pairs_[k] (one per thread), then
   // rebuild_finish(parts) (serial: the sorted union, histories, wall candidates, constants).
