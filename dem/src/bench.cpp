@@ -182,39 +182,51 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 }  // namespace
 
 namespace {
-// ns per particle-step (median of the repeats) in three memory orders of the same bed: as it is
-// (built sorted by x, then the warm-up), shuffled (a long run's decayed order), re-sorted by
-// Simulation::resort (timed). Re-sorting is off while measuring; the bed moves on between them.
+// ns per particle-step in three memory orders of the same bed, interleaved (the bed moves on, and
+// its cost with it): sorted by x (the build's order), shuffled (a long run's decayed order, in
+// the extreme), re-sorted by Simulation::resort (timed). --repeat rounds of the three, medians;
+// re-sorting is off while measuring.
 void order_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std::ostream& log) {
   const std::uint64_t every = sim.settings().resort_every;
   sim.set_resort_every(0);
   log << "bench: order study starts\n" << std::flush;
-  const auto measure = [&](const char* label) {
-    std::vector<double> ns;
-    for (int k = 0; k < o.repeat; ++k) {
+  std::vector<std::size_t> free;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (!sim.particles().fixed(i)) free.push_back(i);
+  const auto into_free = [&](const std::vector<std::size_t>& sorted) {
+    std::vector<std::size_t> order(sim.particles().size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    for (std::size_t k = 0; k < free.size(); ++k) order[free[k]] = sorted[k];
+    sim.reorder(order);
+  };
+  std::mt19937_64 rng(12345);
+  const char* names[3] = {"x-sorted", "shuffled", "re-sorted"};
+  std::vector<double> ns[3], resort_s;
+  for (int r = 0; r < o.repeat; ++r)
+    for (int k = 0; k < 3; ++k) {
+      std::vector<std::size_t> to = free;
+      const auto& p = sim.particles();
+      if (k == 0) std::stable_sort(to.begin(), to.end(), [&](std::size_t a, std::size_t b) { return p.x[a] < p.x[b]; });
+      if (k == 1) std::shuffle(to.begin(), to.end(), rng);
+      if (k < 2) into_free(to);
+      if (k == 2) {  // from the shuffled order
+        const auto t0 = Clock::now();
+        sim.resort();
+        resort_s.push_back(since(t0));
+      }
       const auto t0 = Clock::now();
       sim.run(o.steps);
-      ns.push_back(1e9 * since(t0) * o.threads / (static_cast<double>(nfree) * static_cast<double>(o.steps)));
+      ns[k].push_back(1e9 * since(t0) * o.threads / (static_cast<double>(nfree) * static_cast<double>(o.steps)));
+      log << "bench: round " << r + 1 << " " << names[k] << fmt(": %.1f ns/particle-step", ns[k].back())
+          << fmt(", %.0f contacts\n", static_cast<double>(sim.contact_count())) << std::flush;
     }
-    std::sort(ns.begin(), ns.end());
-    log << "bench: order " << label
-        << fmt(": %.1f ns/particle-step (median of %.0f; min %.1f,", ns[ns.size() / 2], static_cast<double>(ns.size()), ns.front())
-        << fmt(" max %.1f)\n", ns.back()) << std::flush;
-  };
-  measure("as-built");
-  std::vector<std::size_t> order(sim.particles().size()), free;
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  for (std::size_t i = 0; i < order.size(); ++i)
-    if (!sim.particles().fixed(i)) free.push_back(i);
-  std::vector<std::size_t> to = free;
-  std::shuffle(to.begin(), to.end(), std::mt19937_64(12345));
-  for (std::size_t k = 0; k < free.size(); ++k) order[free[k]] = to[k];
-  sim.reorder(order);
-  measure("shuffled");
-  const auto t0 = Clock::now();
-  sim.resort();
-  log << fmt("bench: one re-sort of the shuffled bed: %.4g s\n", since(t0));
-  measure("re-sorted");
+  for (int k = 0; k < 3; ++k) {
+    std::sort(ns[k].begin(), ns[k].end());
+    log << "bench: order " << names[k] << fmt(": median %.1f ns/particle-step (min %.1f, max %.1f)\n",
+                                              ns[k][ns[k].size() / 2], ns[k].front(), ns[k].back());
+  }
+  std::sort(resort_s.begin(), resort_s.end());
+  log << fmt("bench: one re-sort of the shuffled bed: median %.4g s\n", resort_s[resort_s.size() / 2]);
   log << "bench: order study ends\n" << std::flush;
   sim.set_resort_every(every);
 }
