@@ -41,6 +41,16 @@ dem::Simulation settled(const dem::Case& c) {
   return sim;
 }
 
+// Bit identity of two ends of a run: positions, velocities and spins, particle by particle.
+::testing::AssertionResult same_state(const dem::Particles& a, const dem::Particles& b) {
+  if (a.size() != b.size()) return ::testing::AssertionFailure() << a.size() << " against " << b.size() << " particles";
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a.x[i] != b.x[i] || a.y[i] != b.y[i] || a.z[i] != b.z[i] || a.vx[i] != b.vx[i] ||
+        a.vy[i] != b.vy[i] || a.vz[i] != b.vz[i] || a.wy[i] != b.wy[i])
+      return ::testing::AssertionFailure() << "particle " << i << " differs";
+  return ::testing::AssertionSuccess();
+}
+
 }  // namespace
 
 TEST(TumblerScene, SettledBedReachesTheRequestedFill) {
@@ -130,12 +140,7 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalOnOneAndTwoThreads) {
     sim.run(3000);  // the loose bed falls and packs: many contacts open and close
     ends.push_back(sim.particles());
   }
-  ASSERT_EQ(ends[0].size(), ends[1].size());
-  for (std::size_t i = 0; i < ends[0].size(); ++i) {
-    ASSERT_EQ(ends[0].x[i], ends[1].x[i]) << i;
-    ASSERT_EQ(ends[0].z[i], ends[1].z[i]) << i;
-    ASSERT_EQ(ends[0].wy[i], ends[1].wy[i]) << i;
-  }
+  EXPECT_TRUE(same_state(ends[0], ends[1]));
 }
 
 TEST(TumblerScene, TrajectoryIsBitIdenticalForAnySkin) {
@@ -154,12 +159,7 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalForAnySkin) {
       rebuilds.push_back(sim.rebuilds());
     }
     EXPECT_GT(rebuilds[0], 2 * rebuilds[1]);  // the two lists really differ
-    ASSERT_EQ(ends[0].size(), ends[1].size());
-    for (std::size_t i = 0; i < ends[0].size(); ++i) {
-      ASSERT_EQ(ends[0].x[i], ends[1].x[i]) << i;
-      ASSERT_EQ(ends[0].z[i], ends[1].z[i]) << i;
-      ASSERT_EQ(ends[0].wy[i], ends[1].wy[i]) << i;
-    }
+    EXPECT_TRUE(same_state(ends[0], ends[1])) << (wall == dem::WallKind::smooth ? "smooth" : "rough");
   }
 }
 
@@ -190,11 +190,7 @@ TEST(TumblerScene, ResortedTrajectoryIsBitIdenticalOnOneAndTwoThreadsAndForAnySk
   EXPECT_GT(moved, free / 2);  // the order really changed (fixed particles keep their slots)
   for (std::size_t r = 1; r < ends.size(); ++r) {
     ASSERT_EQ(ids[0], ids[r]) << r;
-    for (std::size_t i = 0; i < ends[0].size(); ++i) {
-      ASSERT_EQ(ends[0].x[i], ends[r].x[i]) << r << " " << i;
-      ASSERT_EQ(ends[0].z[i], ends[r].z[i]) << r << " " << i;
-      ASSERT_EQ(ends[0].wy[i], ends[r].wy[i]) << r << " " << i;
-    }
+    EXPECT_TRUE(same_state(ends[0], ends[r])) << "setup " << r;
   }
 }
 
@@ -210,9 +206,5 @@ TEST(TumblerScene, ResumeBetweenResortsIsBitIdentical) {
   b.load(ckpt);
   b.run(1000);
   ASSERT_EQ(a.ids(), b.ids());
-  for (std::size_t i = 0; i < a.particles().size(); ++i) {
-    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
-    ASSERT_EQ(a.particles().vz[i], b.particles().vz[i]) << i;
-    ASSERT_EQ(a.particles().wy[i], b.particles().wy[i]) << i;
-  }
+  EXPECT_TRUE(same_state(a.particles(), b.particles()));
 }
