@@ -32,7 +32,7 @@ for csv in "$dir"/*_drift_early.csv; do
   # The achieved fill from the run file (a killed run may not have flushed its log).
   fill=$(h5dump -a /achieved_fill "$dir/$run.h5.partial" 2>/dev/null | sed -n 's/^ *(0): *\([0-9.]*\).*/\1/p')
   t=$(sed -n 's/.*at t = \([0-9.]*\) s; resume with --resume/\1/p' "$log" | tail -1)
-  case_file=cases/study/$run.toml
+  case_file=$(ls cases/*/"$run".toml 2>/dev/null | head -1)
   radius=$(sed -n 's/^radius_m = \([0-9.]*\).*/\1/p' "$case_file")
   [[ -n $fill && -n $t && -n $radius ]] || { echo "skip $run: no fill/time/radius yet"; continue; }
   # The early window is closed once the run is well past its end (6 s + a few pass periods).

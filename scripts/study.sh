@@ -5,7 +5,8 @@
 # thread each. Safe to kill at any moment and to start again (in the next session): a finished
 # case is skipped, an unfinished one resumes.
 #   scripts/study.sh [CHUNK_SECONDS] [JOBS] [PATTERN]   (default 1200, 1 and '*': all cases;
-#   e.g. '*-f30-*' advances only the 30 % scenes)
+#   e.g. '*-f30-*' advances only the 30 % scenes); STUDY_DIR (default cases/study) picks the
+#   folder of cases
 # Outputs in out/study/; blind predictions from the early drift windows:
 # scripts/blind-predictions.sh.
 set -euo pipefail
@@ -21,8 +22,9 @@ mkdir -p out/study
 echo 19 >/proc/self/autogroup 2>/dev/null || true
 # A private copy of the binary: a rebuild in the work tree never swaps it under a running study.
 cp build/release/app/tumbler out/study/tumbler
-cases=(cases/study/$pattern.toml)
-[[ -f ${cases[0]} ]] || { echo "no case matches cases/study/$pattern.toml" >&2; exit 1; }
+dir=${STUDY_DIR:-cases/study}   # e.g. cases/paper-study: the paper-scale runs
+cases=("$dir"/$pattern.toml)
+[[ -f ${cases[0]} ]] || { echo "no case matches $dir/$pattern.toml" >&2; exit 1; }
 # Worker w takes cases w, w + JOBS, ...: each loops over its share until all of it is done.
 worker() {
   local w=$1
