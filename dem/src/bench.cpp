@@ -399,6 +399,10 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
         0.5 * (sorted[sorted.size() / 2 - 1].particle_steps_per_second + sorted[sorted.size() / 2].particle_steps_per_second);
   r.ns_per_particle_step_per_thread = 1e9 * o.threads / r.median.particle_steps_per_second;
   r.contacts = sim.contact_count();
+  for (std::size_t l = 0; l < 2; ++l) {
+    r.lane_pairs[l] = sim.lane_loads()[l].pairs;
+    r.lane_contacts[l] = sim.lane_loads()[l].contacts;
+  }
   r.max_overlap = sim.max_overlap();
   r.active_fixed = sim.active_fixed();
   return r;
@@ -414,6 +418,9 @@ void print_bench(std::ostream& out, const BenchResult& r) {
   std::snprintf(line, sizeof line,
                 "  %zu free particles, %zu fixed (%zu active), %zu contacts, %zu neighbour pairs, largest overlap %.3g\n",
                 r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs, r.max_overlap);
+  out << line;
+  std::snprintf(line, sizeof line, "  force lanes (the threads' shares): pairs %zu / %zu, contacts %zu / %zu\n",
+                r.lane_pairs[0], r.lane_pairs[1], r.lane_contacts[0], r.lane_contacts[1]);
   out << line;
   std::snprintf(line, sizeof line, "  %llu steps x %d repeats on %d thread(s), energy tracking %s, analysis every %llu steps\n",
                 static_cast<unsigned long long>(r.options.steps), r.options.repeat, r.options.threads,
@@ -458,12 +465,14 @@ void print_bench_json(std::ostream& out, const BenchResult& r) {
       << "\", \"compiler\": \"" << esc(b.compiler) << "\", \"flags\": \"" << esc(b.compiler_flags) << "\"},\n";
   std::snprintf(line, sizeof line,
                 "  \"particles\": %zu, \"fixed\": %zu, \"active_fixed\": %zu, \"contacts\": %zu, \"neighbour_pairs\": %zu,\n"
+                "  \"lane_pairs\": [%zu, %zu], \"lane_contacts\": [%zu, %zu],\n"
                 "  \"steps\": %llu, \"repeat\": %d, \"threads\": %d, \"energy_tracking\": %s, \"analysis_every\": %llu,\n"
                 "  \"particle_steps_per_second\": %.6g, \"ns_per_particle_step_per_thread\": %.6g,\n"
                 "  \"memory_bytes_per_particle\": {\"counted\": %.1f, \"rss_growth\": %.1f},\n"
                 "  \"split_seconds\": {\"total\": %.6g, \"contacts\": %.6g, \"neighbour_search\": %.6g, \"walls\": %.6g, "
                 "\"integration\": %.6g, \"analysis\": %.6g},\n  \"rebuilds\": %llu,\n  \"repeats\": [",
-                r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs,
+                r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs, r.lane_pairs[0],
+                r.lane_pairs[1], r.lane_contacts[0], r.lane_contacts[1],
                 static_cast<unsigned long long>(r.options.steps), r.options.repeat, r.options.threads,
                 r.options.energy ? "true" : "false", static_cast<unsigned long long>(r.options.analysis_every),
                 m.particle_steps_per_second, r.ns_per_particle_step_per_thread, r.array_bytes_per_particle,

@@ -85,6 +85,17 @@ void Simulation::refresh_pair_constants() {
   }
 }
 
+std::array<Simulation::LaneLoad, 2> Simulation::lane_loads() const {
+  static_assert(kLanes == 2);
+  std::array<LaneLoad, 2> out{};
+  for (std::size_t l = 0; l < lanes_.size() && l < 2; ++l) {
+    const Lane& lane = lanes_[l];
+    out[l].pairs = lane.pair_end - lane.pair_begin;
+    out[l].contacts = lane.contacts;
+  }
+  return out;
+}
+
 void Simulation::account(EnergyLedger& ledger, double m_eff, const Vec3& n, const Vec3& vel,
                          const Vec3& old_history, const ContactLaw::Output& out) const {
   const double vn = dot(vel, n);

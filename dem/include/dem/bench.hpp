@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,7 @@ struct BenchResult {
   std::size_t particles = 0;             // free particles (what particle-steps count)
   std::size_t fixed = 0, active_fixed = 0;
   std::size_t contacts = 0, neighbour_pairs = 0;
+  std::array<std::size_t, 2> lane_pairs{}, lane_contacts{};  // the force lanes' shares, at the end
   double max_overlap = 0;
   std::vector<BenchRepeat> repeats;
   BenchRepeat median;                    // median throughput; the split of that repeat

@@ -141,6 +141,12 @@ class Simulation {
   double elastic_energy() const { return elastic_; }
   double mechanical_energy() const { return kinetic_energy() + potential_energy() + elastic_; }
   std::size_t contact_count() const { return contacts_; }
+  // What each force lane holds (the two threads' shares): listed pairs, and the contacts (pairs
+  // and walls) of the last step.
+  struct LaneLoad {
+    std::size_t pairs = 0, contacts = 0;
+  };
+  std::array<LaneLoad, 2> lane_loads() const;
   double max_overlap() const { return max_overlap_; }  // largest δ/(r_i + r_j)
 
   // Forces for the current state (done at construction). After editing particles' positions or
