@@ -127,8 +127,8 @@ struct ContactBlock {
 template <TangentialModel Model, bool Plain, bool Energy, bool Observe>
 void Simulation::force_lane(Lane& out) {
   // Each lane accumulates into its own particle-major buffer (6 doubles a particle: one cache
-  // line to update per contact side); the shares of pairs and wall contacts are fixed, so the
-  // sums do not depend on how many threads run the lanes.
+  // line to update per contact side); each lane's share of the particles is fixed, so the sums
+  // depend neither on how many threads run the lanes nor on the skin.
   double* __restrict F = out.force.data();
   const double* __restrict x = p_.x.data();
   const double* __restrict y = p_.y.data();
