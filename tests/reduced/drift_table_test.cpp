@@ -152,25 +152,14 @@ TEST(DriftTable, SteffenInterpolationKeepsVarianceBetweenNeighbours) {
 }
 
 #include "reduced/closure.hpp"
+#include "closure_table.hpp"
 #include "reduced/prediction.hpp"
 
 // A table sampled from the closure must predict what the closure predicts (up to interpolation).
 TEST(DriftTable, TableSampledFromClosurePredictsLikeTheClosure) {
   const Bed bed = make_bed(0.07, 0.3);
   const ClosureParameters p;
-  DriftTable t;
-  const int rows = 81;
-  for (int k = 0; k < rows; ++k) {
-    const double x = bed.x_end * (-1.0 + 2.0 * k / (rows - 1)) * (1.0 - 1e-6);
-    const PassStatistics s = closure_passes(bed, p, x);
-    t.x_m.push_back(x);
-    t.mean_dx_small_m.push_back(s.mean_small);
-    t.mean_dx_large_m.push_back(s.mean_large);
-    t.var_dx_small_m2.push_back(s.var_small);
-    t.var_dx_large_m2.push_back(s.var_large);
-    t.pass_period_small_s.push_back(s.period_small);
-    t.pass_period_large_s.push_back(s.period_large);
-  }
+  const DriftTable t = closure_table(bed, 81, 1.0 - 1e-6);
   PredictionSettings fast;
   fast.cells = 100;
   fast.keep_profiles = false;

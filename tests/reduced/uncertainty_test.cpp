@@ -8,39 +8,15 @@
 #include <random>
 #include <stdexcept>
 
-#include "reduced/closure.hpp"
+#include "closure_table.hpp"
 #include "reduced/uncertainty.hpp"
 
 using namespace reduced;
 
-namespace {
-
-// The closure sampled at 21 rows over the active extent, with n passes of each species per row.
-DriftTable closure_table(const Bed& bed, double n) {
-  DriftTable t;
-  t.origin = "closure";
-  const ClosureParameters cp;
-  for (int k = 0; k <= 20; ++k) {
-    const double x = bed.x_end * (-1.0 + 2.0 * k / 20.0) * 0.98;
-    const PassStatistics s = closure_passes(bed, cp, x);
-    t.x_m.push_back(x);
-    t.mean_dx_small_m.push_back(s.mean_small);
-    t.mean_dx_large_m.push_back(s.mean_large);
-    t.var_dx_small_m2.push_back(s.var_small);
-    t.var_dx_large_m2.push_back(s.var_large);
-    t.pass_period_small_s.push_back(s.period_small);
-    t.pass_period_large_s.push_back(s.period_large);
-    t.n_small.push_back(n);
-    t.n_large.push_back(n);
-  }
-  return t;
-}
-
-}  // namespace
 
 TEST(Uncertainty, ResampledMomentsHaveTheStatedDistribution) {
   const Bed bed = make_bed(0.07, 0.3);
-  const DriftTable t = closure_table(bed, 50.0);
+  const DriftTable t = closure_table(bed, 21, 0.98, 50.0);
   std::mt19937_64 rng(7);
   const int draws = 4000;
   const std::size_t row = 14;
@@ -64,7 +40,7 @@ TEST(Uncertainty, ResampledMomentsHaveTheStatedDistribution) {
 
 RC_GTEST_PROP(Uncertainty, EveryResampleIsAValidTable, ()) {
   const Bed bed = make_bed(0.07, 0.3);
-  DriftTable t = closure_table(bed, 2.0 + *rc::gen::inRange(0, 500));
+  DriftTable t = closure_table(bed, 21, 0.98, 2.0 + *rc::gen::inRange(0, 500));
   // Variances down to zero and counts down to 2: the floor must keep every variance >= 0.
   const double scale = *rc::gen::inRange(0, 1001) / 1000.0;
   for (double& v : t.var_dx_small_m2) v *= scale;
@@ -76,11 +52,11 @@ RC_GTEST_PROP(Uncertainty, EveryResampleIsAValidTable, ()) {
 
 TEST(Uncertainty, RefusesATableWithoutCounts) {
   const Bed bed = make_bed(0.07, 0.3);
-  DriftTable t = closure_table(bed, 50.0);
+  DriftTable t = closure_table(bed, 21, 0.98, 50.0);
   std::mt19937_64 rng(1);
   t.n_large.clear();
   EXPECT_THROW(resample(t, rng), std::invalid_argument);
-  t = closure_table(bed, 1.0);
+  t = closure_table(bed, 21, 0.98, 1.0);
   try {
     resample(t, rng);
     FAIL() << "a row with one pass has no variance error and must be refused";
@@ -92,8 +68,8 @@ TEST(Uncertainty, RefusesATableWithoutCounts) {
 TEST(Uncertainty, SpreadOfTheIndexShrinksAsOneOverRootN) {
   const Bed bed = make_bed(0.07, 0.3);
   const int samples = 48;
-  const PredictionSpread a = predict_spread(bed, closure_table(bed, 100.0), 0.5, {}, samples, 3);
-  const PredictionSpread b = predict_spread(bed, closure_table(bed, 400.0), 0.5, {}, samples, 3);
+  const PredictionSpread a = predict_spread(bed, closure_table(bed, 21, 0.98, 100.0), 0.5, {}, samples, 3);
+  const PredictionSpread b = predict_spread(bed, closure_table(bed, 21, 0.98, 400.0), 0.5, {}, samples, 3);
   ASSERT_EQ(a.samples, samples);
   ASSERT_EQ(b.samples, samples);
   EXPECT_EQ(a.failed, 0);
@@ -107,6 +83,6 @@ TEST(Uncertainty, SpreadOfTheIndexShrinksAsOneOverRootN) {
   // The closure's SLS is far from the pattern threshold: every resample keeps it.
   EXPECT_EQ(a.sls, samples);
   // Same inputs and seed, same spread.
-  const PredictionSpread c = predict_spread(bed, closure_table(bed, 100.0), 0.5, {}, samples, 3);
+  const PredictionSpread c = predict_spread(bed, closure_table(bed, 21, 0.98, 100.0), 0.5, {}, samples, 3);
   EXPECT_EQ(c.index_sd, a.index_sd);
 }
