@@ -440,7 +440,7 @@ constexpr std::uint64_t kMagic = 0x31544b4843534454ULL;  // "TDSCHKT1"
 // version, resort_every, resorts, ids. Without it: ids in slot order, resort_every = 0, so an
 // old run resumes exactly as the old code would have continued it.
 constexpr std::uint64_t kOrderTag = 0x31445244524f5344ULL;  // "DSORDRD1"
-constexpr std::uint64_t kOrderVersion = 1;
+constexpr std::uint64_t kOrderVersion = 2;  // 2: + the lanes' split (1 had none: the median)
 
 // SimulationSettings as checkpoints before the re-sort stored it (raw bytes).
 struct StoredSettings {
@@ -498,6 +498,7 @@ void Simulation::save(std::ostream& o) const {
   put(o, s_.resort_every);
   put(o, resorts_);
   put_vec(o, ids_);
+  put(o, static_cast<std::uint64_t>(lane_split_));
   put(o, kMagic);
 }
 
@@ -562,14 +563,18 @@ void Simulation::load(std::istream& in) {
   if (binary::take_tag(in, kOrderTag)) {
     std::uint64_t version = 0;
     get(in, version);
-    if (version != kOrderVersion)
+    if (version < 1 || version > kOrderVersion)
       throw std::runtime_error("checkpoint order section has version " + std::to_string(version) +
-                               ", this build reads " + std::to_string(kOrderVersion));
+                               ", this build reads 1 to " + std::to_string(kOrderVersion));
     get(in, s_.resort_every);
     get(in, resorts_);
     get_vec(in, ids_);
     if (ids_.size() != p_.size()) throw std::runtime_error("checkpoint is corrupt (particle ids)");
+    std::uint64_t split = kMedianSplit;
+    if (version >= 2) get(in, split);
+    lane_split_ = static_cast<std::size_t>(split);
   } else {
+    lane_split_ = kMedianSplit;
     s_.resort_every = 0;
     resorts_ = 0;
     ids_.resize(p_.size());

@@ -34,13 +34,17 @@ void Simulation::refresh_pair_constants() {
     c.mu = c.fixed_side ? s_.friction_fixed : s_.friction;
   }
   // The lanes split the particles, not the pair list: lane 0 takes the rows (the pairs (i, j)
-  // and the wall contacts of i) with i below the median free particle, lane 1 the rest. The
-  // split depends only on which particles are free, so a listed pair that does not touch adds
-  // nothing anywhere and the skin (and the rebuild times it sets) changes no bit of the sums.
-  std::size_t free_count = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i) free_count += p_.fixed(i) ? 0 : 1;
-  std::size_t split = 0;
-  for (std::size_t seen = 0; split < p_.size() && seen < free_count / 2; ++split) seen += p_.fixed(split) ? 0 : 1;
+  // and the wall contacts of i) with i below lane_split_ (until the first re-sort, the median
+  // free particle), lane 1 the rest. The split never depends on the skin, so a listed pair that
+  // does not touch adds nothing anywhere and the skin (and the rebuild times it sets) changes no
+  // bit of the sums.
+  std::size_t split = lane_split_;
+  if (split == kMedianSplit) {
+    std::size_t free_count = 0;
+    for (std::size_t i = 0; i < p_.size(); ++i) free_count += p_.fixed(i) ? 0 : 1;
+    split = 0;
+    for (std::size_t seen = 0; split < p_.size() && seen < free_count / 2; ++split) seen += p_.fixed(split) ? 0 : 1;
+  }
   static_assert(kLanes == 2);
   const auto lane_of = [split](std::size_t i) { return i < split ? 0 : 1; };
   lanes_.resize(kLanes);

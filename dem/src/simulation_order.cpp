@@ -56,7 +56,26 @@ std::vector<std::size_t> Simulation::spatial_order() const {
 
 void Simulation::resort() {
   reorder(spatial_order());
+  balance_lanes();
   ++resorts_;
+}
+
+void Simulation::balance_lanes() {
+  const std::size_t n = p_.size();
+  std::vector<std::size_t> row(n, 0);
+  std::size_t total = 0;
+  for (const auto& [i, j] : pairs_) {
+    const Vec3 d = p_.position(i) - p_.position(j);
+    const double reach = p_.radius[i] + p_.radius[j];
+    if (norm2(d) < reach * reach) ++row[i], ++total;
+  }
+  for (const auto& c : wall_candidates_)
+    if (touch(walls_[c.wall], p_.position(c.i), p_.radius[c.i])) ++row[c.i], ++total;
+  if (total == 0) return;  // nothing to balance: keep the split
+  std::size_t split = 0;
+  for (std::size_t seen = 0; split < n && 2 * seen < total; ++split) seen += row[split];
+  lane_split_ = split;
+  refresh_pair_constants();
 }
 
 void Simulation::reorder(const std::vector<std::size_t>& order) {

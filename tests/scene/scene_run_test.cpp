@@ -208,3 +208,18 @@ TEST(TumblerScene, ResumeBetweenResortsIsBitIdentical) {
   ASSERT_EQ(a.ids(), b.ids());
   EXPECT_TRUE(same_state(a.particles(), b.particles()));
 }
+
+TEST(TumblerScene, ResortBalancesTheLanesContacts) {
+  // Each re-sort moves the lanes' split to halve the touching contacts; the median free particle
+  // leaves lane 0 about 6 % more on the scaled scenes (docs/performance.md).
+  for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
+    auto c = ci_case(wall);
+    auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
+    sim.set_resort_every(4000);
+    sim.run(4001);  // one step after the re-sort at 4000: the contacts it balanced
+    const auto lanes = sim.lane_loads();
+    const double a = static_cast<double>(lanes[0].contacts), b = static_cast<double>(lanes[1].contacts);
+    EXPECT_GT(a + b, 1000.0);
+    EXPECT_LT(std::fabs(a - b), 0.01 * (a + b)) << a << " / " << b;
+  }
+}

@@ -163,6 +163,12 @@ class Simulation {
   void run_steps(std::uint64_t steps);
   std::vector<std::uint32_t> ids_;
   std::uint64_t resorts_ = 0;
+  // The first particle of lane 1. Until the first re-sort, the median free particle; each
+  // re-sort sets it to halve the touching contacts (rows i of pairs (i, j), wall contacts of i).
+  // Touching contacts depend on neither skin nor threads, and re-sorts come at fixed steps.
+  static constexpr std::size_t kMedianSplit = SIZE_MAX;
+  std::size_t lane_split_ = kMedianSplit;
+  void balance_lanes();
   // rebuild() in three parts, for the threads of run(): rebuild_begin() (serial: active wall
   // particles, cell binning), cells_.find_part(k) into part_pairs_[k] (one per thread), then
   // rebuild_finish(parts) (serial: the sorted union, histories, wall candidates, constants).
