@@ -399,9 +399,10 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
         0.5 * (sorted[sorted.size() / 2 - 1].particle_steps_per_second + sorted[sorted.size() / 2].particle_steps_per_second);
   r.ns_per_particle_step_per_thread = 1e9 * o.threads / r.median.particle_steps_per_second;
   r.contacts = sim.contact_count();
+  const auto lanes = sim.lane_loads();
   for (std::size_t l = 0; l < 2; ++l) {
-    r.lane_pairs[l] = sim.lane_loads()[l].pairs;
-    r.lane_contacts[l] = sim.lane_loads()[l].contacts;
+    r.lane_pairs[l] = lanes[l].pairs;
+    r.lane_contacts[l] = lanes[l].contacts;
   }
   r.max_overlap = sim.max_overlap();
   r.active_fixed = sim.active_fixed();
