@@ -137,24 +137,26 @@ TEST(LammpsDump, ErrorsNameFileLineAndWhatWasExpected) {
   // Not a dump.
   e = error_of("LAMMPS data file\n\n3 atoms\n");
   EXPECT_NE(e.find("bad.dump:1: expected 'ITEM: TIMESTEP', found 'LAMMPS data file'"), std::string::npos) << e;
-  // A frame that ends early (the first frame claims 4 atoms: its fourth row is the blank line 15).
-  e = error_of(replaced(s, "ATOMS\n3\n", "ATOMS\n4\n"));
-  EXPECT_NE(e.find("bad.dump:15: atom row 4: expected 14 numbers"), std::string::npos) << e;
-  e = error_of(replaced(s, "3 2 0.004 4.4e-05 -0.001 -0.002 -0.003 0 0 0\n", ""));
-  EXPECT_NE(e.find("ends after 1 of 2 atom rows"), std::string::npos) << e;
-  // Bad values on a row: its line.
-  e = error_of(replaced(s, "7 2 0.01", "7 3 0.01"));
-  EXPECT_NE(e.find("bad.dump:12: atom type 3: expected 1 (small) or 2 (large)"), std::string::npos) << e;
-  e = error_of(replaced(s, "5 1 1e-3", "2 1 1e-3"));
-  EXPECT_NE(e.find("bad.dump:14: atom id 2 appears twice"), std::string::npos) << e;
-  e = error_of(replaced(s, "0.0021 6e-06", "0.0021 -6e-06"));
-  EXPECT_NE(e.find("bad.dump:14: mass"), std::string::npos) << e;
-  e = error_of(replaced(s, "0.1 0.2 0.3", "0.1 abc 0.3"));
-  EXPECT_NE(e.find("bad.dump:14: atom row 3: expected 14 numbers"), std::string::npos) << e;
-  e = error_of(replaced(s, "-0.1 0 0 0.002", "-0.1 0 0 0.002 7"));
-  EXPECT_NE(e.find("bad.dump:13: atom row 2: more than the header's 14 columns"), std::string::npos) << e;
-  e = error_of(replaced(s, "51880", "5188x"));
-  EXPECT_NE(e.find("bad.dump:2: expected the step number (an integer), found '5188x'"), std::string::npos) << e;
+  // One edit of the text, the message it must give.
+  struct Case {
+    const char *from, *to, *message;
+  };
+  const Case cases[] = {
+      // A frame that ends early (the first frame claims 4 atoms: its fourth row is the blank line 15).
+      {"ATOMS\n3\n", "ATOMS\n4\n", "bad.dump:15: atom row 4: expected 14 numbers"},
+      {"3 2 0.004 4.4e-05 -0.001 -0.002 -0.003 0 0 0\n", "", "ends after 1 of 2 atom rows"},
+      // Bad values on a row: its line.
+      {"7 2 0.01", "7 3 0.01", "bad.dump:12: atom type 3: expected 1 (small) or 2 (large)"},
+      {"5 1 1e-3", "2 1 1e-3", "bad.dump:14: atom id 2 appears twice"},
+      {"0.0021 6e-06", "0.0021 -6e-06", "bad.dump:14: mass"},
+      {"0.1 0.2 0.3", "0.1 abc 0.3", "bad.dump:14: atom row 3: expected 14 numbers"},
+      {"-0.1 0 0 0.002", "-0.1 0 0 0.002 7", "bad.dump:13: atom row 2: more than the header's 14 columns"},
+      {"51880", "5188x", "bad.dump:2: expected the step number (an integer), found '5188x'"},
+  };
+  for (const Case& c : cases) {
+    e = error_of(replaced(s, c.from, c.to));
+    EXPECT_NE(e.find(c.message), std::string::npos) << e;
+  }
 }
 
 // A known configuration: a bed below the plane z = z0 + y tan 30° inside the sphere R, on a
