@@ -36,6 +36,12 @@ void add_bench_command(CLI::App& root) {
   cmd->add_option("--settle", o->settle,
                   "loose scene: settle the bed by dem::settle for this many seconds first, so that it has contacts "
                   "(0: not settled)")->capture_default_str();
+  cmd->add_option("--bed", o->bed_in, "loose scene: start from this bed (as written by --save-bed or `tumbler run --bed-out`)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--save-bed", o->bed_out, "write the bed here after the settle (to measure it again with --bed)");
+  cmd->add_option("--collision-time", o->collision_time, "collision time tc [s] (0: the shared scene's 1e-4)")
+      ->capture_default_str();
+  cmd->add_option("--dt-ratio", o->dt_ratio, "tc / dt (0: the shared scene's 50)")->capture_default_str();
   cmd->add_option("--resort", o->resort_every,
                   "steps between spatial re-sorts of the particles (0: never; default: the scenes' setting)");
   cmd->add_flag("--shuffle", o->shuffle,

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <map>
@@ -237,11 +238,16 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   if (!(o.settle >= 0.0)) throw std::invalid_argument("--settle must be >= 0");
   if (o.repeat < 1) throw std::invalid_argument("--repeat must be >= 1");
   if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
+  if (!o.bed_in.empty() && o.scene != "loose") throw std::invalid_argument("--bed needs --scene loose");
+  if (!(o.collision_time >= 0.0)) throw std::invalid_argument("--collision-time must be >= 0");
+  if (!(o.dt_ratio == 0.0 || o.dt_ratio >= 5.0)) throw std::invalid_argument("--dt-ratio must be >= 5");
   BenchResult r;
   r.options = o;
   const auto t_setup = Clock::now();
   Case c = scaled_bench_case(o.threads);
   c.skin = o.skin;
+  if (o.collision_time > 0.0) c.contact.collision_time = o.collision_time;
+  if (o.dt_ratio > 0.0) c.dt_ratio = o.dt_ratio;
   Particles bed;
   double rss0 = 0;
   std::string desc;
@@ -291,12 +297,19 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
            fmt("%.3g s", c.settle_time) + (o.settle_soft ? " (--settle-soft: short, not a settled bed)" : "");
   } else if (o.scene == "loose") {
     c.radius = o.radius;
-    bed = fill_loose_bed(c, 1);
-    desc = o.settle > 0.0
-               ? fmt("loose bed of R = %.4g m (fill_loose_bed, seed 1), settled by dem::settle for %.3g s "
-                     "(--settle): cost against N", o.radius, o.settle)
-               : fmt("loose bed of R = %.4g m (fill_loose_bed, seed 1), not settled: cost against N", o.radius);
-    c.settle_time = o.settle;
+    if (!o.bed_in.empty()) {
+      std::ifstream f(o.bed_in);
+      if (!f) throw std::invalid_argument("--bed: cannot read " + o.bed_in);
+      bed = read_bed(f, o.bed_in, c.density);
+      desc = fmt("bed of R = %.4g m read from ", o.radius) + o.bed_in + ": cost against N";
+    } else {
+      bed = fill_loose_bed(c, 1);
+      desc = o.settle > 0.0
+                 ? fmt("loose bed of R = %.4g m (fill_loose_bed, seed 1), settled by dem::settle for %.3g s "
+                       "(--settle): cost against N", o.radius, o.settle)
+                 : fmt("loose bed of R = %.4g m (fill_loose_bed, seed 1), not settled: cost against N", o.radius);
+      c.settle_time = o.settle;
+    }
   } else {
     throw std::invalid_argument("unknown scene '" + o.scene +
                                 "' (scaled-smooth, scaled-rough, paper-smooth, loose)");
@@ -304,9 +317,18 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   rss0 = rss_bytes();
   Simulation sim = build_scene(c, std::move(bed));
   if (o.resort_every >= 0) sim.set_resort_every(static_cast<std::uint64_t>(o.resort_every));
-  if (o.scene == "paper-smooth" || (o.scene == "loose" && o.settle > 0.0)) {
+  if (o.scene == "paper-smooth" || (o.scene == "loose" && o.bed_in.empty() && o.settle > 0.0)) {
     log << "bench: settling " << sim.particles().size() << " particles for " << c.settle_time << " s ...\n";
     settle(sim, c);
+  }
+  if (!o.bed_out.empty()) {  // complete or absent: written under a temporary name, then renamed
+    {
+      std::ofstream f(o.bed_out + ".tmp");
+      write_bed(f, sim.particles_by_id());
+      if (!f) throw std::runtime_error("--save-bed: cannot write " + o.bed_out + ".tmp");
+    }
+    std::filesystem::rename(o.bed_out + ".tmp", o.bed_out);
+    log << "bench: bed written to " << o.bed_out << "\n";
   }
   start_rotation(sim, c);
   sim.set_energy_tracking(o.energy);
@@ -321,6 +343,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
     sim.reorder(order);
     desc += "; memory order shuffled at the start of rotation";
   }
+  desc += fmt("; contact tc = %.3g s, dt = tc/%.3g", c.contact.collision_time, c.dt_ratio);
   desc += "; re-sort every " + std::to_string(sim.settings().resort_every) + " steps";
   const Particles& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i) (p.fixed(i) ? r.fixed : r.particles) += 1;

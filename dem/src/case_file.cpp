@@ -176,6 +176,8 @@ Case parse_case(const std::string& toml_text, const std::string& source_name) {
     c.contact.clamp_attraction = t.boolean("clamp_attraction", false);
     c.dt_ratio = t.number("dt_ratio", closed(5.0, 1e4), c.dt_ratio);
     c.skin = from_mm(t.optional_number("skin_mm", closed(0.0, 10.0)).value_or(0.0));
+    c.resort_every = static_cast<std::uint64_t>(
+        t.integer("resort_every", 0, 1000000000, static_cast<std::int64_t>(c.resort_every)));
     t.finish();
   }
   {
@@ -258,7 +260,8 @@ std::string to_toml(const Case& c) {
     << "\n"
     << "clamp_attraction = " << (c.contact.clamp_attraction ? "true" : "false") << "\n"
     << "dt_ratio = " << num(c.dt_ratio) << "\n"
-    << "skin_mm = " << float_text(mm_value(c.skin)) << "\n\n"
+    << "skin_mm = " << float_text(mm_value(c.skin)) << "\n"
+    << "resort_every = " << c.resort_every << "\n\n"
     << "[run]\n"
     << "settle_s = " << num(c.settle_time) << "\n"
     << "duration_s = " << num(c.duration) << "\n"
@@ -291,7 +294,7 @@ bool same_case(const Case& a, const Case& b) {
          a.contact.stiffness_ratio == b.contact.stiffness_ratio &&
          a.contact.clamp_attraction == b.contact.clamp_attraction &&
          a.contact.tangential == b.contact.tangential && a.dt_ratio == b.dt_ratio &&
-         a.skin == b.skin && a.settle_time == b.settle_time && a.duration == b.duration &&
+         a.skin == b.skin && a.resort_every == b.resort_every && a.settle_time == b.settle_time && a.duration == b.duration &&
          a.seed == b.seed && a.threads == b.threads && a.series_interval == b.series_interval &&
          a.profile_interval == b.profile_interval && a.snapshot_interval == b.snapshot_interval &&
          a.checkpoint_wall_seconds == b.checkpoint_wall_seconds && a.pictures == b.pictures &&

@@ -24,7 +24,7 @@ SimulationSettings settings_of(const Case& c) {
   s.friction_fixed = c.mu_wall;  // particles against rough-wall particles
   s.threads = c.threads;
   s.skin = c.skin > 0.0 ? c.skin : 0.1 * c.small.diameter;
-  s.resort_every = kSceneResortEvery;
+  s.resort_every = c.resort_every;
   return s;
 }
 

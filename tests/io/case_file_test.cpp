@@ -36,6 +36,7 @@ TEST(CaseFile, ValidFileLoadsInSIUnitsWithDefaults) {
   EXPECT_EQ(c.contact.tangential, dem::TangentialModel::cundall_strack);
   EXPECT_FALSE(c.contact.clamp_attraction);
   EXPECT_EQ(c.skin, 0.0);
+  EXPECT_EQ(c.resort_every, 2000u);
   EXPECT_EQ(c.threads, 1);
   EXPECT_EQ(c.checkpoint_wall_seconds, 300.0);
   EXPECT_TRUE(c.pictures);
@@ -82,6 +83,8 @@ std::vector<BadCase> bad_cases() {
        {"contact.collision_time_s = 1", "[1e-06, 0.01]"}},
       {"unknown tangential model", with("dt_ratio = 50", "dt_ratio = 50\ntangential = \"sign\""),
        {"contact.tangential = \"sign\"", "\"cundall-strack\", \"literal-sign\""}},
+      {"negative re-sort interval", with("dt_ratio = 50", "dt_ratio = 50\nresort_every = -5"),
+       {"contact.resort_every = -5", "[0, 1000000000]"}},
       {"threads zero", with("seed = 7", "seed = 7\nthreads = 0"), {"run.threads = 0", "[1, 256]"}},
       {"threads not an integer", with("seed = 7", "seed = 7\nthreads = 2.5"),
        {"run.threads = 2.5", "wrong type", "integer"}},

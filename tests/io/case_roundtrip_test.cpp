@@ -50,6 +50,7 @@ rc::Gen<dem::Case> valid_case() {
     c.contact.clamp_attraction = *rc::gen::arbitrary<bool>();
     c.dt_ratio = *real(5.0, 1e4);
     c.skin = *diameter_from_mm(0.0, 10.0);
+    c.resort_every = static_cast<std::uint64_t>(*rc::gen::inRange<std::int64_t>(0, 1000000001));
     c.settle_time = *real(0.0, 1e4);
     c.duration = *real(1e-3, 1e6);
     c.seed = static_cast<std::uint64_t>(*rc::gen::inRange<std::int64_t>(0, INT64_MAX));
@@ -91,6 +92,9 @@ TEST(CaseRoundTrip, SameCaseSeesEveryChange) {
   EXPECT_FALSE(dem::same_case(c, d));
   d = c;
   d.seed += 1;
+  EXPECT_FALSE(dem::same_case(c, d));
+  d = c;
+  d.resort_every = 0;  // changes the order of force sums, so the trajectory: no resume across it
   EXPECT_FALSE(dem::same_case(c, d));
 }
 

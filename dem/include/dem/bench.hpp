@@ -49,6 +49,10 @@ struct BenchOptions {
   double radius = 0.035;         // loose scene only
   double skin = 0.0;             // neighbour skin [m]; 0: the case default 0.1 d_small = 0.2 mm
   double settle = 0.0;           // loose scene: settle by dem::settle for this long first [s]
+  std::string bed_in;            // loose scene: start from this bed (write_bed text), no settle
+  std::string bed_out;           // loose scene: write the bed here after the settle
+  double collision_time = 0.0;   // Δt_c [s]; 0: the shared scene's 1e-4 s
+  double dt_ratio = 0.0;         // Δt_c / Δt; 0: the shared scene's 50
   long long resort_every = -1;   // steps between spatial re-sorts; < 0: the scenes' default
   bool shuffle = false;          // shuffle the free particles' memory order at the start of
                                  // rotation (the order a long run decays to)

@@ -40,6 +40,9 @@ struct Case {
                                  // clamp_attraction
   double dt_ratio = 50.0;        // Δt_c / Δt
   double skin = 0.0;             // neighbour skin [m] (skin_mm); 0 = automatic (0.1 d_small)
+  // Steps between spatial re-sorts (resort_every; 0: never). One re-sort costs ~7 steps at
+  // N = 4e3-1e5, so 2000 is ~0.35 % (docs/performance.md, "Session 4: periodic re-sort").
+  std::uint64_t resort_every = 2000;
   // [run]
   double settle_time = 0.5;      // s of settling before rotation starts
   double duration = 10.0;        // s of rotation

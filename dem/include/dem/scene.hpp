@@ -14,12 +14,8 @@
 
 namespace dem {
 
-// Steps between spatial re-sorts of the tumbler scenes: one re-sort costs ~7 steps at
-// N = 4e3-1e5, so this is ~0.35 % (docs/performance.md, "Session 4: periodic re-sort").
-inline constexpr std::uint64_t kSceneResortEvery = 2000;
-
 // The integrator settings of the case: Δt, gravity −z, friction (particles, wall particles),
-// skin (0.1 d_small when automatic), threads, re-sort every kSceneResortEvery steps.
+// skin (0.1 d_small when automatic), threads, re-sort interval.
 SimulationSettings settings_of(const Case& c);
 
 // A simulation of the case around the given free particles; the wall is added (smooth: one
