@@ -84,17 +84,31 @@ void Simulation::mark_active_fixed() {
     include_[i] = near ? 1 : 0;
     active_fixed_ += near ? 1 : 0;
   }
+  include_sentinel();
+}
+
+void Simulation::include_sentinel() {
+  if (fixed_omega_ == 0.0) return;  // resting wall particles never move: nothing to bound
+  std::size_t far = p_.size();
+  double rho2 = -1.0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.fixed(i) && !include_[i] && p_.y[i] * p_.y[i] + p_.z[i] * p_.z[i] > rho2) {
+      far = i;
+      rho2 = p_.y[i] * p_.y[i] + p_.z[i] * p_.z[i];
+    }
+  if (far < p_.size()) include_[far] = 1;
 }
 
 void Simulation::rebuild() {
-  rebuild_begin();
+  rebuild_begin(fixed_angle_);
   part_pairs_.resize(1);
   cells_.find_part(s_.skin, 0, 1, part_pairs_[0]);
   rebuild_finish(1);
 }
 
-void Simulation::rebuild_begin() {
+void Simulation::rebuild_begin(double angle) {
   ++rebuilds_;
+  if (fixed_omega_ != 0.0) place_fixed(angle);  // those left unplaced since the last rebuild
   mark_active_fixed();
   cells_.bin(p_, s_.skin, &include_);
 }
@@ -160,13 +174,13 @@ void Simulation::set_fixed_rotation(double omega_x) {
   ref_x_ = p_.x;
   ref_y_ = p_.y;
   ref_z_ = p_.z;
-  place_fixed();
+  place_fixed(fixed_angle_);
   rebuild();
   compute_forces();
 }
 
-void Simulation::place_fixed() {
-  const double c = std::cos(fixed_angle_), s = std::sin(fixed_angle_);
+void Simulation::place_fixed(double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
   for (std::size_t i = 0; i < p_.size(); ++i)
     if (p_.fixed(i)) place_fixed_one(i, c, s);
 }
@@ -222,6 +236,11 @@ void Simulation::run_steps(std::uint64_t steps) {
   const int threads = observer_ ? 1 : std::max(1, s_.threads);
   const double dt = s_.dt, h = 0.5 * dt, omega = fixed_omega_;
   const std::size_t n = p_.size();
+  // Each thread integrates a share of the free particles and a share of the trailing wall
+  // particles (a rough wall's, appended after the bed), which cost far less: equal shares of
+  // all slots would leave one thread all the free ones. Who integrates a particle changes no bit.
+  std::size_t n_lead = n;
+  while (n_lead > 0 && p_.fixed(n_lead - 1)) --n_lead;
   const double limit2 = 0.25 * s_.skin * s_.skin;
   prepare_lanes();
   moved_flags_.assign(static_cast<std::size_t>(threads), 0);
@@ -235,14 +254,19 @@ void Simulation::run_steps(std::uint64_t steps) {
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const auto [b, e] = share(n, t, nt);
+    const auto [b, e] = share(n_lead, t, nt);
+    const auto [bw, ew] = share(n - n_lead, t, nt);
+    const auto integrate_own = [&, b = b, e = e, bw = bw, ew = ew](bool finish, bool start, double a) {
+      const double c = std::cos(a), s = std::sin(a);
+      const bool moved = integrate(b, e, finish, start, h, dt, c, s, limit2);
+      return integrate(n_lead + bw, n_lead + ew, finish, start, h, dt, c, s, limit2) || moved;
+    };
     double angle = angle0;  // every thread accumulates the same angle, step by step
     Clock::time_point ta{}, tb{}, tc{}, td{};
     const auto sec = [](Clock::time_point x, Clock::time_point y) { return std::chrono::duration<double>(y - x).count(); };
     if (timing && t == 0) ta = Clock::now();
     if (omega != 0.0) angle += omega * dt;
-    moved_flags_[static_cast<std::size_t>(t)] =
-        integrate(b, e, false, true, h, dt, std::cos(angle), std::sin(angle), limit2) ? 1 : 0;
+    moved_flags_[static_cast<std::size_t>(t)] = integrate_own(false, true, angle) ? 1 : 0;
     if (timing && t == 0) timers_.integrate += sec(ta, Clock::now());
     for (std::uint64_t step = 0; step < steps; ++step) {
       if (timing && t == 0) tb = Clock::now();
@@ -256,7 +280,7 @@ void Simulation::run_steps(std::uint64_t steps) {
           try {
             part_pairs_.resize(static_cast<std::size_t>(nt));
             part_failures_.assign(static_cast<std::size_t>(nt), nullptr);
-            rebuild_begin();
+            rebuild_begin(angle);
           } catch (...) {
             rebuild_failure = std::current_exception();
           }
@@ -294,7 +318,7 @@ void Simulation::run_steps(std::uint64_t steps) {
       if (t == 0) finish_lanes();
       const bool last = step + 1 == steps;
       if (!last && omega != 0.0) angle += omega * dt;
-      const bool moved = integrate(b, e, true, !last, h, dt, std::cos(angle), std::sin(angle), limit2);
+      const bool moved = integrate_own(true, !last, angle);
       if (!last) moved_flags_[static_cast<std::size_t>(t)] = moved ? 1 : 0;
       if (timing && t == 0) {
         // Thread 0's own integration; the wait for the other thread and the rebuilds count as
@@ -361,8 +385,9 @@ bool any_fixed(const Particles& p, std::size_t b, std::size_t e) {
 
 bool Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, double fs, double limit2,
                        bool fixed_here) {
-  // Every particle drifts except the fixed ones of a rotating wall, which are placed on their
-  // circle; then the displacement since the last rebuild is checked. Without such particles in
+  // Every particle drifts except the fixed ones of a rotating wall: those in the pair search are
+  // placed on their circle (the others at the next rebuild); then the displacement since the
+  // last rebuild is checked. Without such particles in
   // [b, e) the loop has no branch (SIMD lanes).
   double* __restrict x = p_.x.data();
   double* __restrict y = p_.y.data();
@@ -387,7 +412,7 @@ bool Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, doubl
   }
   for (std::size_t i = b; i < e; ++i) {
     if (p_.fixed(i)) {
-      place_fixed_one(i, fc, fs);
+      if (include_[i]) place_fixed_one(i, fc, fs);  // the others wait for the next rebuild
     } else {
       x[i] += dt * vx[i];
       y[i] += dt * vy[i];
@@ -440,7 +465,10 @@ constexpr std::uint64_t kMagic = 0x31544b4843534454ULL;  // "TDSCHKT1"
 // version, resort_every, resorts, ids. Without it: ids in slot order, resort_every = 0, so an
 // old run resumes exactly as the old code would have continued it.
 constexpr std::uint64_t kOrderTag = 0x31445244524f5344ULL;  // "DSORDRD1"
-constexpr std::uint64_t kOrderVersion = 2;  // 2: + the lanes' split (1 had none: the median)
+// 2: + the lanes' split (1 had none: the median). 3: include_ holds the sentinel of the
+// unplaced wall particles (in 1 and 2 every wall particle was placed at every step, so loading
+// one adds it).
+constexpr std::uint64_t kOrderVersion = 3;
 
 // SimulationSettings as checkpoints before the re-sort stored it (raw bytes).
 struct StoredSettings {
@@ -573,7 +601,9 @@ void Simulation::load(std::istream& in) {
     std::uint64_t split = kMedianSplit;
     if (version >= 2) get(in, split);
     lane_split_ = static_cast<std::size_t>(split);
+    if (version < 3) include_sentinel();
   } else {
+    include_sentinel();
     lane_split_ = kMedianSplit;
     s_.resort_every = 0;
     resorts_ = 0;

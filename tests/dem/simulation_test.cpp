@@ -106,6 +106,36 @@ TEST(Simulation, FixedParticlesDoNotMove) {
   EXPECT_GT(sim.particles().z[1], 1.9e-3);
 }
 
+// A rotating wall's particles far from every free particle are left out of the pair search and
+// placed only at rebuilds; the outermost of them (the sentinel) is placed at every step, and its
+// displacement triggers the rebuilds. Here two wall particles, on circles of 5 and 3 cm about the
+// axis, both far from everything at the start, turn a quarter turn into two resting spheres: both
+// spheres must be struck. A third, on a circle of 6 cm beside them, never reaches anything and
+// stays the sentinel. Without the sentinel nothing triggers a rebuild and the wall particles
+// pass unseen; without the placement at rebuilds they never move.
+TEST(Simulation, UnplacedWallParticlesStillStrikeWhatTheyReach) {
+  dem::Particles p;
+  p.add({0, 0, -0.05}, 1e-3, 1308.0);
+  p.add({0, 0, -0.03}, 1e-3, 1308.0);
+  p.add_fixed({0, 0.05, 0}, 1e-3, {}, -1);
+  p.add_fixed({0, 0.03, 0}, 1e-3, {}, -1);
+  p.add_fixed({0.02, 0.06, 0}, 1e-3, {}, -1);
+  dem::ContactParameters c;
+  c.collision_time = 1e-3;
+  dem::SimulationSettings s;
+  s.dt = c.collision_time / 20.0;
+  s.gravity = {0, 0, 0};
+  s.skin = 2e-4;
+  dem::Simulation sim(std::move(p), c, s);
+  const double omega = -std::acos(-1.0);  // a quarter turn, from +y to −z, in 0.5 s
+  sim.set_fixed_rotation(omega);
+  EXPECT_EQ(sim.active_fixed(), 0u);
+  sim.run(static_cast<std::uint64_t>(0.6 / s.dt));
+  for (std::size_t i : {0u, 1u})
+    EXPECT_GT(norm(sim.particles().velocity(i)), 0.01) << "sphere " << i << " was never struck";
+  EXPECT_GT(sim.rebuilds(), 100u);
+}
+
 TEST(Simulation, VelocityVerletIsSecondOrderOnAFreeFlight) {
   // Ballistic motion is integrated exactly by velocity Verlet (constant force).
   dem::Particles p;

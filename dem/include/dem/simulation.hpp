@@ -169,10 +169,11 @@ class Simulation {
   static constexpr std::size_t kMedianSplit = SIZE_MAX;
   std::size_t lane_split_ = kMedianSplit;
   void balance_lanes();
-  // rebuild() in three parts, for the threads of run(): rebuild_begin() (serial: active wall
-  // particles, cell binning), cells_.find_part(k) into part_pairs_[k] (one per thread), then
-  // rebuild_finish(parts) (serial: the sorted union, histories, wall candidates, constants).
-  void rebuild_begin();
+  // rebuild() in three parts, for the threads of run(): rebuild_begin(angle) (serial: every
+  // wall particle placed at the wall's angle, active wall particles, cell binning),
+  // cells_.find_part(k) into part_pairs_[k] (one per thread), then rebuild_finish(parts)
+  // (serial: the sorted union, histories, wall candidates, constants).
+  void rebuild_begin(double angle);
   void rebuild_finish(int parts);
   std::vector<std::vector<Pair>> part_pairs_;
   std::vector<std::exception_ptr> part_failures_;
@@ -247,9 +248,15 @@ class Simulation {
   double fixed_omega_ = 0.0;
   double fixed_angle_ = 0.0;  // accumulated ω t of the fixed particles
   std::vector<double> ref_x_, ref_y_, ref_z_;
-  std::vector<std::uint8_t> include_;  // which particles take part in the pair search
-  std::size_t active_fixed_ = 0;
-  void place_fixed();
+  // Which particles take part in the pair search. Between rebuilds only these are placed on a
+  // rotating wall: the rest are placed at each rebuild. The included set always holds the
+  // unincluded wall particle farthest from the axis (the sentinel): every wall particle turns
+  // by the same angle, so its displacement bounds theirs, and its check triggers the rebuild
+  // before any of them could reach a free particle unseen.
+  std::vector<std::uint8_t> include_;
+  std::size_t active_fixed_ = 0;  // wall particles near free ones (not counting the sentinel)
+  void include_sentinel();
+  void place_fixed(double angle);
   void place_fixed_one(std::size_t i, double cos_a, double sin_a);
 
   bool track_energy_ = false;
