@@ -103,6 +103,7 @@ void Simulation::rebuild() {
   rebuild_begin(fixed_angle_);
   part_pairs_.resize(1);
   cells_.find_part(s_.skin, 0, 1, part_pairs_[0]);
+  std::sort(part_pairs_[0].begin(), part_pairs_[0].end());
   rebuild_finish(1);
 }
 
@@ -114,12 +115,15 @@ void Simulation::rebuild_begin(double angle) {
 }
 
 void Simulation::rebuild_finish(int parts) {
-  // The parts' pairs, sorted: the canonical order, whatever the number of parts.
+  // The parts' pairs (each sorted by its thread), merged: the canonical order, whatever the
+  // number of parts (pairs are unique, so the order is total).
   scratch_pairs_.clear();
-  for (int k = 0; k < parts; ++k)
+  for (int k = 0; k < parts; ++k) {
+    const auto mid = static_cast<std::ptrdiff_t>(scratch_pairs_.size());
     scratch_pairs_.insert(scratch_pairs_.end(), part_pairs_[static_cast<std::size_t>(k)].begin(),
                           part_pairs_[static_cast<std::size_t>(k)].end());
-  std::sort(scratch_pairs_.begin(), scratch_pairs_.end());
+    std::inplace_merge(scratch_pairs_.begin(), scratch_pairs_.begin() + mid, scratch_pairs_.end());
+  }
   // Pairs: carry each history over by pair identity (both lists are sorted).
   std::vector<Vec3> history(scratch_pairs_.size());
   for (std::size_t a = 0, b = 0; a < scratch_pairs_.size() && b < pairs_.size();) {
@@ -287,7 +291,9 @@ void Simulation::run_steps(std::uint64_t steps) {
         }
         if (rebuild_failure) break;
         try {
-          cells_.find_part(s_.skin, t, nt, part_pairs_[static_cast<std::size_t>(t)]);
+          auto& part = part_pairs_[static_cast<std::size_t>(t)];
+          cells_.find_part(s_.skin, t, nt, part);
+          std::sort(part.begin(), part.end());
         } catch (...) {
           part_failures_[static_cast<std::size_t>(t)] = std::current_exception();
         }

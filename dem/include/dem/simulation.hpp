@@ -172,7 +172,7 @@ class Simulation {
   // rebuild() in three parts, for the threads of run(): rebuild_begin(angle) (serial: every
   // wall particle placed at the wall's angle, active wall particles, cell binning),
   // cells_.find_part(k) into part_pairs_[k] (one per thread), then rebuild_finish(parts)
-  // (serial: the sorted union, histories, wall candidates, constants).
+  // (serial: the merged union of the sorted parts, histories, wall candidates, constants).
   void rebuild_begin(double angle);
   void rebuild_finish(int parts);
   std::vector<std::vector<Pair>> part_pairs_;
