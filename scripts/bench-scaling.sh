@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cost against N (issue 5, docs/performance.md), one thread: `--scene loose`, beds of growing R
+# Cost against N (issue 5, docs/performance.md), THREADS threads (default 1): `--scene loose`, beds of growing R
 # (dem::fill_loose_bed, 30 % fill) settled first by dem::settle for SETTLE seconds (default
 # 0.05 s, so that the bed has contacts; SETTLE=0: the falling loose bed, almost no contacts),
 # then WARMUP steps of rotation and 3 repeats of STEPS steps. Prints N, particle-steps/s, ns per
@@ -22,7 +22,7 @@ warmup="${WARMUP:-1000}"
 contact=(--collision-time "${TC:-0}" --dt-ratio "${RATIO:-0}" --skin "${SKIN:-0}")
 read -r -a radii <<< "${RADII:-0.022 0.035 0.05 0.07 0.1 0.14 0.21}"
 row() {  # label=... row BENCH-OPTIONS
-  "$tumbler" bench "$@" --settle "$settle" --warmup "$warmup" --steps "$steps" --repeat 3 --threads 1 "${contact[@]}" --json 2>/dev/null |
+  "$tumbler" bench "$@" --settle "$settle" --warmup "$warmup" --steps "$steps" --repeat 3 --threads "${THREADS:-1}" "${contact[@]}" --json 2>/dev/null |
     python3 -c '
 import json, sys
 r = json.load(sys.stdin); label = sys.argv[1]; n = r["particles"]

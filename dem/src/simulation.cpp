@@ -393,8 +393,7 @@ bool Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, doubl
                        bool fixed_here) {
   // Every particle drifts except the fixed ones of a rotating wall: those in the pair search are
   // placed on their circle (the others at the next rebuild); then the displacement since the
-  // last rebuild is checked. Without such particles in
-  // [b, e) the loop has no branch (SIMD lanes).
+  // last rebuild is checked. Without such particles in [b, e) the loop has no branch (SIMD).
   double* __restrict x = p_.x.data();
   double* __restrict y = p_.y.data();
   double* __restrict z = p_.z.data();
