@@ -199,6 +199,7 @@ Case parse_case(const std::string& toml_text, const std::string& source_name) {
                                     .value_or(c.checkpoint_wall_seconds);
     c.pictures = t.boolean("pictures", true);
     c.energy_budget = t.boolean("energy_budget", true);
+    c.upstream_trajectories = t.boolean("upstream_trajectories", false);
     t.finish();
   }
   top.finish();
@@ -273,7 +274,8 @@ std::string to_toml(const Case& c) {
     << "snapshot_interval_s = " << num(c.snapshot_interval) << "\n"
     << "checkpoint_wall_s = " << num(c.checkpoint_wall_seconds) << "\n"
     << "pictures = " << (c.pictures ? "true" : "false") << "\n"
-    << "energy_budget = " << (c.energy_budget ? "true" : "false") << "\n";
+    << "energy_budget = " << (c.energy_budget ? "true" : "false") << "\n"
+    << "upstream_trajectories = " << (c.upstream_trajectories ? "true" : "false") << "\n";
   return o.str();
 }
 
@@ -298,7 +300,7 @@ bool same_case(const Case& a, const Case& b) {
          a.seed == b.seed && a.threads == b.threads && a.series_interval == b.series_interval &&
          a.profile_interval == b.profile_interval && a.snapshot_interval == b.snapshot_interval &&
          a.checkpoint_wall_seconds == b.checkpoint_wall_seconds && a.pictures == b.pictures &&
-         a.energy_budget == b.energy_budget;
+         a.energy_budget == b.energy_budget && a.upstream_trajectories == b.upstream_trajectories;
 }
 
 }  // namespace dem

@@ -173,7 +173,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   // Averaged trajectories (paper Figs. 9, 10), observed with the tracker every k_drift steps.
   const std::uint64_t k_drift = std::max<std::uint64_t>(1, std::llround(0.005 / c.dt()));
   const TrajectorySettings traj_settings =
-      TrajectorySettings::for_tumbler(c.radius, c.rpm, static_cast<double>(k_drift) * c.dt());
+      TrajectorySettings::for_tumbler(c.radius, c.rpm, static_cast<double>(k_drift) * c.dt(), c.upstream_trajectories);
   TrajectoryAverager traj(0, traj_settings);
   std::optional<Simulation> sim;
   std::optional<RunFile> file;

@@ -1,5 +1,6 @@
 #include "dem/trajectories.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <istream>
 #include <numbers>
@@ -13,23 +14,30 @@
 
 namespace dem {
 
-TrajectorySettings TrajectorySettings::for_tumbler(double R, double rpm, double interval) {
+TrajectorySettings TrajectorySettings::for_tumbler(double R, double rpm, double interval, bool upstream) {
   TrajectorySettings s;
   s.tumbler_radius = R;
   s.x_starts = {0.0, 0.2 * R, 0.4 * R, 0.6 * R};
+  s.chord.assign(s.x_starts.size(), 0.0);
+  if (upstream)
+    for (std::size_t k = 0, n = s.x_starts.size(); k < n; ++k) s.x_starts.push_back(s.x_starts[k]), s.chord.push_back(0.5);
   s.follow = 60.0 / rpm;
   s.interval = interval;
   s.criterion = PassCriterion::for_tumbler(rpm * 2.0 * std::numbers::pi / 60.0, R);
   return s;
 }
 
-Vec3 trajectory_start_point(double z0, double angle_deg, double x, double depth) {
+Vec3 trajectory_start_point(double z0, double angle_deg, double x, double depth, double R, double chord) {
   FreeSurface s;
   s.z0 = z0;
   s.angle_deg = angle_deg;
   const Vec3 n = s.normal();
-  // The surface plane n · q = n.z z0; its point nearest the axis in the slice x is (n.z z0) n.
-  return Vec3{x, 0.0, 0.0} + (n.z * z0 - depth) * n;
+  // The surface plane n · q = n.z z0; its point nearest the axis in the slice x is (n.z z0) n,
+  // the chord's midpoint; the chord ends on the slice's circle of radius sqrt(R² − x²).
+  const double m = n.z * z0;
+  Vec3 q = Vec3{x, 0.0, 0.0} + (m - depth) * n;
+  if (chord != 0.0) q = q - chord * std::sqrt(std::max(0.0, R * R - x * x - m * m)) * s.downhill();
+  return q;
 }
 
 TrajectoryAverager::TrajectoryAverager(std::size_t n, const TrajectorySettings& s)
@@ -39,6 +47,10 @@ TrajectoryAverager::TrajectoryAverager(std::size_t n, const TrajectorySettings& 
     throw std::invalid_argument("TrajectoryAverager: need interval > 0, follow > 0, to >= from, radius > 0, depth >= 0, tumbler_radius > 0");
   if (!(s.criterion.enter > s.criterion.leave && s.criterion.leave >= 0))
     throw std::invalid_argument("TrajectoryAverager: need enter > leave >= 0");
+  if (!s_.chord.empty() && s_.chord.size() != s_.x_starts.size())
+    throw std::invalid_argument("TrajectoryAverager: need one chord position per start point (or none)");
+  for (double u : s_.chord)
+    if (!(u >= -1.0 && u <= 1.0)) throw std::invalid_argument("TrajectoryAverager: chord positions must be in [-1, 1]");
   samples_ = static_cast<std::uint64_t>(std::llround(s.follow / s.interval)) + 1;
   for (auto& q : sums_) q.n.assign(samples_, 0.0), q.dx.assign(samples_, 0.0), q.dy.assign(samples_, 0.0), q.dz.assign(samples_, 0.0);
 }
@@ -88,7 +100,9 @@ void TrajectoryAverager::observe(std::uint64_t tick, const Particles& p, double 
   const FreeSurface fs = fit_free_surface(p, s_.tumbler_radius);
   if (!fs.valid) return;
   std::vector<Vec3> points;
-  for (double x : s_.x_starts) points.push_back(trajectory_start_point(fs.z0, fs.angle_deg, x, s_.depth));
+  for (std::size_t k = 0; k < s_.x_starts.size(); ++k)
+    points.push_back(trajectory_start_point(fs.z0, fs.angle_deg, s_.x_starts[k], s_.depth, s_.tumbler_radius,
+                                            s_.chord.empty() ? 0.0 : s_.chord[k]));
   const double r2 = s_.radius * s_.radius;
   for (std::size_t i = 0; i < p.size() && i < busy_.size(); ++i) {
     if (busy_[i] || p.fixed(i) || p.species[i] < 0) continue;

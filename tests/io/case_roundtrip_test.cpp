@@ -61,6 +61,7 @@ rc::Gen<dem::Case> valid_case() {
     c.checkpoint_wall_seconds = *real(1.0, 1e6);
     c.pictures = *rc::gen::arbitrary<bool>();
     c.energy_budget = *rc::gen::arbitrary<bool>();
+    c.upstream_trajectories = *rc::gen::arbitrary<bool>();
     return c;
   });
 }

@@ -104,6 +104,37 @@ TEST(Trajectories, StartPointIsTheChordMidpointBelowTheSurface) {
   EXPECT_NEAR(s.depth(m), 0.0, 1e-15);
 }
 
+TEST(Trajectories, UpstreamStartPointLiesUpTheChord) {
+  // Tilted surface in a sphere of R = 3 cm, slice x = 1 cm: the chord's half-length is
+  // sqrt(R² − x² − m²) with m the distance of its midpoint from the axis. Chord position 1 puts
+  // the surface point on the slice's circle at the upper end; 0.5 halfway there; −1 the lower end.
+  dem::FreeSurface s;
+  s.z0 = -7e-3;
+  s.angle_deg = 30.0;
+  const double R = 0.03, x = 0.01, depth = 3e-3;
+  const Vec3 mid = dem::trajectory_start_point(s.z0, s.angle_deg, x, depth, R, 0.0) + depth * s.normal();
+  const double m = std::hypot(mid.y, mid.z), half = std::sqrt(R * R - x * x - m * m);
+  for (double u : {1.0, 0.5, -1.0}) {
+    const Vec3 q = dem::trajectory_start_point(s.z0, s.angle_deg, x, depth, R, u);
+    EXPECT_NEAR(s.depth(q), depth, 1e-15) << u;
+    const Vec3 top = q + depth * s.normal();  // the chord point above it
+    EXPECT_NEAR(top.x, x, 1e-15);
+    EXPECT_NEAR(norm(top - mid), std::fabs(u) * half, 1e-15) << u;
+    EXPECT_EQ(top.z > mid.z, u > 0) << "upstream is the upper end, u = " << u;
+    if (std::fabs(u) == 1.0) EXPECT_NEAR(norm(top), R, 1e-15) << "the chord ends on the sphere";
+  }
+  // The tumbler settings: the midpoints, and with upstream also halfway up at the same x.
+  const auto plain = dem::TrajectorySettings::for_tumbler(R, 15, 0.005);
+  const auto both = dem::TrajectorySettings::for_tumbler(R, 15, 0.005, true);
+  ASSERT_EQ(plain.x_starts.size(), 4u);
+  ASSERT_EQ(both.x_starts.size(), 8u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(both.x_starts[k + 4], both.x_starts[k]);
+    EXPECT_EQ(both.chord[k], 0.0);
+    EXPECT_EQ(both.chord[k + 4], 0.5);
+  }
+}
+
 TEST(Trajectories, AverageEqualsThePrescribedPathAndPassEnd) {
   for (double tilt : {0.0, 30.0}) {
     Scene sc(tilt, 3);

@@ -55,6 +55,7 @@ struct Case {
   double checkpoint_wall_seconds = 300.0;  // wall-clock s between checkpoints
   bool pictures = true;
   bool energy_budget = true;  // track W, D and the budget (about 12 % of a step)
+  bool upstream_trajectories = false;  // averaged trajectories also from halfway up the chord
 
   double omega() const { return rpm * 2.0 * 3.14159265358979323846 / 60.0; }
   double dt() const { return contact.collision_time / dt_ratio; }

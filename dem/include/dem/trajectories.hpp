@@ -5,8 +5,9 @@
 //
 // Start points (our choice, docs/tumbler-scene.md "Averaged trajectories"): at each axial position
 // x_k, the midpoint of the free-surface chord in the slice x = x_k (the point of the fitted
-// surface line nearest the axis, in the y–z plane), moved `depth` (3 mm) along the inward surface
-// normal. The surface is refitted at every start check, so the points follow the bed.
+// surface line nearest the axis, in the y–z plane), or a point of the chord upstream of it
+// (towards its upper end, where the flow enters the layer), moved `depth` (3 mm) along the inward
+// surface normal. The surface is refitted at every start check, so the points follow the bed.
 // Rules: a particle starts a trajectory only if it is in the flowing layer then (the PassCriterion
 // enter threshold: the paper's "starting in the flowing zone"), and not while it is already being
 // followed; every trajectory is followed for `follow` seconds (one turn by default) whatever
@@ -27,15 +28,19 @@ namespace dem {
 struct TrajectorySettings {
   double tumbler_radius = 0;     // R [m] (the free-surface fit)
   std::vector<double> x_starts;  // axial positions of the start points [m]
+  // Per start point (empty: all 0): the position along the surface chord of its slice, in
+  // half-chords from the midpoint (0) towards the upstream, upper end (1); in [-1, 1].
+  std::vector<double> chord;
   double depth = 3e-3;           // below the free surface [m]
   double radius = 1e-3;          // start ball [m]
   double from = 2.0, to = 6.0;   // start times [s]
   double follow = 4.0;           // each trajectory is followed this long [s]
   double interval = 0.005;       // time between observations [s] (observe() every tick)
   PassCriterion criterion;
-  // Start points at x/R = 0, 0.2, 0.4, 0.6 (one half: the bed is mirror-symmetric), followed one
-  // turn, the flowing-layer criterion of the drift tracker.
-  static TrajectorySettings for_tumbler(double radius_m, double rpm, double interval_s);
+  // Start points at x/R = 0, 0.2, 0.4, 0.6 (one half: the bed is mirror-symmetric) at the chord
+  // midpoints and, with `upstream`, also halfway up the chord (points 4-7), followed one turn,
+  // the flowing-layer criterion of the drift tracker.
+  static TrajectorySettings for_tumbler(double radius_m, double rpm, double interval_s, bool upstream = false);
 };
 
 // One start point, one species.
@@ -49,9 +54,10 @@ struct AveragedTrajectory {
   double end_dx_se = NAN;                // standard error of end_dx
 };
 
-// The start point at axial position x: the chord midpoint `depth` below the surface
-// z = z0 + y tan β (FreeSurface), along its normal.
-Vec3 trajectory_start_point(double z0, double angle_deg, double x, double depth);
+// The start point at axial position x: `depth` below the surface z = z0 + y tan β (FreeSurface),
+// along its normal, under the chord point `chord` half-chords from the midpoint towards the
+// upper end (the chord of the slice x of the sphere of radius R; chord = 0 needs no R).
+Vec3 trajectory_start_point(double z0, double angle_deg, double x, double depth, double R = 0, double chord = 0);
 
 class TrajectoryAverager {
  public:
