@@ -48,6 +48,8 @@ void add_bench_command(CLI::App& root) {
                 "shuffle the particles' memory order at the start of rotation (a long run's decayed order)");
   cmd->add_flag("--order-study", o->order_study,
                 "after the warm-up, log the cost sorted by x, shuffled and re-sorted, interleaved (--repeat rounds of --steps each)");
+  cmd->add_flag("--thread-study", o->thread_study,
+                "after the warm-up, log the 2-thread efficiency from --repeat interleaved rounds of 1 and --threads threads");
   cmd->add_flag("--json", *json, "print the result as JSON on stdout");
   cmd->callback([o, json] {
     const auto r = dem::run_bench(*o, std::cerr);

@@ -231,6 +231,36 @@ void order_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std:
   log << "bench: order study ends\n" << std::flush;
   sim.set_resort_every(every);
 }
+
+// Parallel efficiency with the host's noise in common: --repeat rounds of (1 thread, --threads
+// threads), --steps each, on the same bed as it moves on (switching threads changes no bit).
+// Each round's efficiency divides its T-thread rate by T times the mean of the 1-thread rates
+// before and after it, so a drift of the bed's cost or of the host's load cancels to first order.
+void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std::ostream& log) {
+  const int threads = sim.settings().threads;
+  const double skin = sim.settings().skin;
+  const auto rate = [&](int t) {
+    sim.set_cost_settings(skin, t);
+    const auto t0 = Clock::now();
+    sim.run(o.steps);
+    return static_cast<double>(nfree) * static_cast<double>(o.steps) / since(t0);
+  };
+  log << "bench: thread study starts (1 against " << threads << " threads)\n" << std::flush;
+  std::vector<double> one{rate(1)}, many, eff;
+  for (int r = 0; r < o.repeat; ++r) {
+    many.push_back(rate(threads));
+    one.push_back(rate(1));
+    eff.push_back(many.back() / (threads * 0.5 * (one[one.size() - 2] + one.back())));
+    log << "bench: round " << r + 1 << fmt(": 1 thread %.4g, %.0f threads %.4g particle-steps/s", one[one.size() - 2], threads, many.back())
+        << fmt(", efficiency %.3f\n", eff.back()) << std::flush;
+  }
+  std::sort(eff.begin(), eff.end());
+  log << fmt("bench: thread study: efficiency median %.3f (min %.3f, max %.3f)", eff[eff.size() / 2], eff.front(),
+             eff.back())
+      << fmt(" over %.0f rounds\n", static_cast<double>(eff.size()));
+  log << "bench: thread study ends\n" << std::flush;
+  sim.set_cost_settings(skin, threads);
+}
 }  // namespace
 
 BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
@@ -361,6 +391,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
                                : o.scene == "scaled-rough" ? 25000 : o.scene == "loose" ? 5000 : 2000;
   sim.run(warmup);
   if (o.order_study) order_study(sim, o, r.particles, log);
+  if (o.thread_study) thread_study(sim, o, r.particles, log);
   const double rss1 = rss_bytes();
   r.setup_seconds = since(t_setup);
   r.description = desc + "; " + std::to_string(warmup) + " warm-up steps after the start of rotation";

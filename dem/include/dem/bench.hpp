@@ -57,6 +57,7 @@ struct BenchOptions {
   bool shuffle = false;          // shuffle the free particles' memory order at the start of
                                  // rotation (the order a long run decays to)
   bool order_study = false;      // after the warm-up: cost as built, shuffled, re-sorted (log)
+  bool thread_study = false;     // after the warm-up: 1 against `threads` threads, interleaved (log)
 };
 
 struct BenchRepeat {
