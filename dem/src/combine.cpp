@@ -29,10 +29,15 @@ CombinedRuns combine_runs(const std::vector<std::string>& files) {
     if (read_attribute_int(f, "complete") != 1)
       throw std::runtime_error(f + " is not a completed run (complete = 0)");
     Case c = parse_case(read_attribute_string(f, "case_toml"));
+    // Seeds of one scene: the seed may differ, and what changes no physics (the name, which
+    // scripts give per seed, the thread count, the skin).
     c.seed = first.seed;
+    c.name = first.name;
     c.threads = first.threads;
+    c.skin = first.skin;
     if (!same_case(c, first))
-      throw std::runtime_error(f + " is a different case from " + files[0] + " (not only the seed differs)");
+      throw std::runtime_error(f + " is a different case from " + files[0] +
+                               " (more than the seed, name, threads or skin differs)");
     const auto t = read_series(f, "time");
     if (out.time.empty() || t.size() < out.time.size()) out.time = t;
     index.push_back(read_series(f, "segregation_index"));

@@ -9,9 +9,10 @@
 #include "dem/run_file.hpp"
 
 namespace {
-std::string fake_run(const std::string& dir, std::uint64_t seed, double offset, double i_inf, double radius = 0.035) {
+std::string fake_run(const std::string& dir, std::uint64_t seed, double offset, double i_inf, double radius = 0.035,
+                     const std::string& name = "combine") {
   dem::Case c;
-  c.name = "combine";
+  c.name = name;
   c.seed = seed;
   c.radius = radius;
   const std::string path = dir + "/run" + std::to_string(seed) + "_" + std::to_string(radius) + ".h5";
@@ -36,5 +37,8 @@ TEST(Combine, MeanAndStandardErrorAcrossSeeds) {
   // A different case (another radius) is refused.
   const auto other = fake_run(dir, 4, 0.0, 0.0, 0.05);
   EXPECT_THROW(dem::combine_runs({a, other}), std::runtime_error);
+  // Cases named per seed (as scripts/study.sh's are) are one scene.
+  const auto named = fake_run(dir, 5, 0.0, -0.22, 0.035, "combine-s5");
+  EXPECT_EQ(dem::combine_runs({a, named}).runs, 2u);
   std::filesystem::remove_all(dir);
 }
