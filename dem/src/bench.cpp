@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <map>
@@ -328,9 +327,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   } else if (o.scene == "loose") {
     c.radius = o.radius;
     if (!o.bed_in.empty()) {
-      std::ifstream f(o.bed_in);
-      if (!f) throw std::invalid_argument("--bed: cannot read " + o.bed_in);
-      bed = read_bed(f, o.bed_in, c.density);
+      bed = read_bed_file(o.bed_in, c.density);
       desc = fmt("bed of R = %.4g m read from ", o.radius) + o.bed_in + ": cost against N";
     } else {
       bed = fill_loose_bed(c, 1);
@@ -351,13 +348,8 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
     log << "bench: settling " << sim.particles().size() << " particles for " << c.settle_time << " s ...\n";
     settle(sim, c);
   }
-  if (!o.bed_out.empty()) {  // complete or absent: written under a temporary name, then renamed
-    {
-      std::ofstream f(o.bed_out + ".tmp");
-      write_bed(f, sim.particles_by_id());
-      if (!f) throw std::runtime_error("--save-bed: cannot write " + o.bed_out + ".tmp");
-    }
-    std::filesystem::rename(o.bed_out + ".tmp", o.bed_out);
+  if (!o.bed_out.empty()) {
+    write_bed_file(o.bed_out, sim.particles_by_id());
     log << "bench: bed written to " << o.bed_out << "\n";
   }
   start_rotation(sim, c);

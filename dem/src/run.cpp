@@ -204,9 +204,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   } else {
     Particles bed;
     if (!o.bed_in.empty()) {
-      std::ifstream f(o.bed_in);
-      if (!f) throw std::runtime_error("--bed: cannot read " + o.bed_in);
-      bed = read_bed(f, o.bed_in, c.density);
+      bed = read_bed_file(o.bed_in, c.density);
     } else {
       bed = fill_loose_bed(c, c.seed);
     }
@@ -229,10 +227,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       if (o.progress) std::fprintf(stderr, "\r  settled in %.1f s wall\n", std::chrono::duration<double>(Clock::now() - t0).count());
     }
     if (!o.bed_out.empty()) {
-      std::ofstream f(o.bed_out + ".tmp");
-      write_bed(f, sim->particles_by_id());
-      f.close();
-      fs::rename(o.bed_out + ".tmp", o.bed_out);
+      write_bed_file(o.bed_out, sim->particles_by_id());
       log << "settled bed written to " << o.bed_out << "\n";
     }
     const FreeSurface s0 = fit_free_surface(sim->particles(), c.radius);

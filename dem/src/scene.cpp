@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <istream>
 #include <limits>
 #include <numeric>
@@ -177,6 +179,22 @@ Particles read_bed(std::istream& in, const std::string& source, double density) 
   }
   if (p.size() == 0) throw std::runtime_error(source + ": no particles");
   return p;
+}
+
+Particles read_bed_file(const std::string& path, double density) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("--bed: cannot read " + path);
+  return read_bed(f, path, density);
+}
+
+void write_bed_file(const std::string& path, const Particles& p) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    write_bed(f, p);
+    if (!f) throw std::runtime_error("cannot write the bed " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace dem

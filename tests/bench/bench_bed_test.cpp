@@ -3,8 +3,6 @@
 // beds once and measure them later (scripts/bench-scaling.sh).
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "../io/temp_dir.hpp"
@@ -36,8 +34,7 @@ TEST(BenchBed, SavedBedStartsTheNextBenchWithTheSameParticles) {
   const dem::BenchResult saved = dem::run_bench(o, log);
   EXPECT_EQ(dir.entries(), std::set<std::string>{"bed.txt"}) << "a temporary file was left behind";
 
-  std::ifstream f(o.bed_out);
-  const dem::Particles bed = dem::read_bed(f, o.bed_out, dem::Case{}.density);
+  const dem::Particles bed = dem::read_bed_file(o.bed_out, dem::Case{}.density);
   EXPECT_EQ(bed.size(), saved.particles);
 
   dem::BenchOptions again = small_loose_bed();

@@ -39,5 +39,9 @@ std::string describe_scene(const Case& c, const Simulation& sim);
 // A settled bed as text (one particle per line, all digits), to ship and start runs from.
 void write_bed(std::ostream& out, const Particles& p);
 Particles read_bed(std::istream& in, const std::string& source, double density);
+// The same as files, for --bed and --bed-out / --save-bed: a file that cannot be opened is an
+// error naming it; a written file is complete or absent (temporary name, then renamed).
+Particles read_bed_file(const std::string& path, double density);
+void write_bed_file(const std::string& path, const Particles& p);
 
 }  // namespace dem
