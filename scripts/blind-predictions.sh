@@ -3,8 +3,8 @@
 # drift window (entries 2-6 s) has closed, the reduced model's prediction from that table, with
 # the settings of docs/agreement-settings.toml (200 cells, rtol 1e-6, atol 1e-9, the achieved
 # fill, large share 0.5), appended to docs/agreement-blind.md with the run's simulated time at
-# that moment, so the record shows it was made before the run ended. Runs already recorded are
-# skipped; nothing is ever rewritten.
+# that moment, so the record shows it was made before the run ended. Runs already recorded
+# (the same name and achieved fill) are skipped; nothing is ever rewritten.
 #   scripts/blind-predictions.sh [RUN_DIR]      (default out/study)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,10 +27,13 @@ fi
 for csv in "$dir"/*_drift_early.csv; do
   [[ -f $csv ]] || continue
   run=$(basename "$csv" _drift_early.csv)
-  grep -q "^| $run |" "$record" && continue
   log=$dir/$run.log
   # The achieved fill from the run file (a killed run may not have flushed its log).
   fill=$(h5dump -a /achieved_fill "$dir/$run.h5.partial" 2>/dev/null | sed -n 's/^ *(0): *\([0-9.]*\).*/\1/p')
+  # Recorded already: the same run with the same settled bed. A run started again from scratch
+  # whose bed settled differently (another order of sums) is another realization: a new row.
+  awk -F' [|] ' -v r="| $run" -v f="$fill" '$1 == r && $5 == f { found = 1 } END { exit !found }' "$record" &&
+    continue
   t=$(sed -n 's/.*at t = \([0-9.]*\) s; resume with --resume/\1/p' "$log" | tail -1)
   case_file=$(ls cases/*/"$run".toml 2>/dev/null | head -1)
   radius=$(sed -n 's/^radius_m = \([0-9.]*\).*/\1/p' "$case_file")

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libsundials-dev libgsl-dev libhdf5-dev hdf5-tools
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
-  libtomlplusplus-dev libcli11-dev libpng-dev gnuplot-nox
+  libtomlplusplus-dev libcli11-dev libpng-dev gnuplot-nox xz-utils
 )
 # The peer codes are only needed for the side-by-side benchmarks: `setup.sh --peers`.
 if [[ "${1:-}" == "--peers" ]]; then packages+=(lammps openmpi-bin); fi

@@ -3,7 +3,8 @@
 # test passes or its duration, round robin in chunks of wall time so all scenes advance
 # together, each chunk resuming from the last one's checkpoint; JOBS runs at a time, one
 # thread each. Safe to kill at any moment and to start again (in the next session): a finished
-# case is skipped, an unfinished one resumes.
+# case is skipped, an unfinished one resumes. On a new machine it first restores the committed
+# state (scripts/study-state.sh: save it before a session ends, and commit study-state/).
 #   scripts/study.sh [CHUNK_SECONDS] [JOBS] [PATTERN]   (default 1200, 1 and '*': all cases;
 #   e.g. '*-f30-*' advances only the 30 % scenes); STUDY_DIR (default cases/study) picks the
 #   folder of cases
@@ -15,6 +16,8 @@ chunk=${1:-1200}
 jobs=${2:-1}
 pattern=${3:-*}
 mkdir -p out/study
+# On a new machine out/ is empty: continue from the state the last session committed.
+bash scripts/study-state.sh restore
 # Background priority that holds: with autogroup scheduling (Linux's default on a desktop
 # kernel, and on ours) `nice` acts only within the session's group, and a study started from
 # its own session would get as much CPU as a benchmark (measured: 2-thread bench 3.6e6

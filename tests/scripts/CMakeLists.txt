@@ -1,0 +1,4 @@
+# The study's carry-over across machines (scripts/study-state.sh): save, restore, never replace.
+add_test(NAME study_state_round_trip
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_state_test.sh ${CMAKE_SOURCE_DIR}/scripts/study-state.sh)
+set_tests_properties(study_state_round_trip PROPERTIES LABELS fast TIMEOUT 60)
