@@ -238,25 +238,49 @@ void order_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std:
 void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std::ostream& log) {
   const int threads = sim.settings().threads;
   const double skin = sim.settings().skin;
-  const auto rate = [&](int t) {
+  // Wall seconds of o.steps on t threads, and the threads' summed waits for one another.
+  struct Round {
+    double seconds, wait_threads;
+  };
+  const auto round = [&](int t) {
     sim.set_cost_settings(skin, t);
+    sim.reset_timers();
+    sim.set_timing(true);
     const auto t0 = Clock::now();
     sim.run(o.steps);
-    return static_cast<double>(nfree) * static_cast<double>(o.steps) / since(t0);
+    const Round r{since(t0), sim.timers().wait_threads};
+    sim.set_timing(false);
+    return r;
   };
+  const auto rate = [&](const Round& r) { return static_cast<double>(nfree) * static_cast<double>(o.steps) / r.seconds; };
   log << "bench: thread study starts (1 against " << threads << " threads)\n" << std::flush;
-  std::vector<double> one{rate(1)}, many, eff;
+  // The loss splits into waiting (a thread blocked for another: imbalance, serial sections, a
+  // slowed core) and work inflation (the threads' working time over the one thread's: shared
+  // caches and memory, data crossing between cores).
+  std::vector<Round> one{round(1)}, many;
+  std::vector<double> eff, waiting, inflation;
   for (int r = 0; r < o.repeat; ++r) {
-    many.push_back(rate(threads));
-    one.push_back(rate(1));
-    eff.push_back(many.back() / (threads * 0.5 * (one[one.size() - 2] + one.back())));
-    log << "bench: round " << r + 1 << fmt(": 1 thread %.4g, %.0f threads %.4g particle-steps/s", one[one.size() - 2], threads, many.back())
-        << fmt(", efficiency %.3f\n", eff.back()) << std::flush;
+    many.push_back(round(threads));
+    one.push_back(round(1));
+    const double t1 = 0.5 * (one[one.size() - 2].seconds + one.back().seconds);
+    const Round& m = many.back();
+    eff.push_back(t1 / (threads * m.seconds));
+    waiting.push_back(m.wait_threads / (threads * m.seconds));
+    inflation.push_back((threads * m.seconds - m.wait_threads) / t1);
+    log << "bench: round " << r + 1
+        << fmt(": 1 thread %.4g, %.0f threads %.4g particle-steps/s", rate(one[one.size() - 2]), threads, rate(m))
+        << fmt(", efficiency %.3f (waiting %.1f %% of the threads' time, work inflation %.3f)\n", eff.back(),
+               100 * waiting.back(), inflation.back())
+        << std::flush;
   }
-  std::sort(eff.begin(), eff.end());
-  log << fmt("bench: thread study: efficiency median %.3f (min %.3f, max %.3f)", eff[eff.size() / 2], eff.front(),
-             eff.back())
-      << fmt(" over %.0f rounds\n", static_cast<double>(eff.size()));
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const auto [lo, hi] = std::minmax_element(eff.begin(), eff.end());
+  log << fmt("bench: thread study: efficiency median %.3f (min %.3f, max %.3f)", median(eff), *lo, *hi)
+      << fmt(" over %.0f rounds; ", static_cast<double>(eff.size()))
+      << fmt("median waiting %.1f %%, median work inflation %.3f\n", 100 * median(waiting), median(inflation));
   log << "bench: thread study ends\n" << std::flush;
   sim.set_cost_settings(skin, threads);
 }
@@ -344,6 +368,13 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   rss0 = rss_bytes();
   Simulation sim = build_scene(c, std::move(bed));
   if (o.resort_every >= 0) sim.set_resort_every(static_cast<std::uint64_t>(o.resort_every));
+  // A bed read from a file is in its writer's order (LAMMPS's, or ids): measured in that order,
+  // the first steps until a re-sort would cost what no run of ours costs (runs re-sort).
+  const bool bed_from_file = o.scene == "scaled-smooth" || o.scene == "scaled-rough" || !o.bed_in.empty();
+  if (bed_from_file) {
+    sim.resort();
+    desc += "; re-sorted in space when read";
+  }
   if (o.scene == "paper-smooth" || (o.scene == "loose" && o.bed_in.empty() && o.settle > 0.0)) {
     log << "bench: settling " << sim.particles().size() << " particles for " << c.settle_time << " s ...\n";
     settle(sim, c);
@@ -430,6 +461,8 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
     rep.walls = t.walls;
     rep.rebuild = t.rebuild;
     rep.integrate = t.integrate;
+    rep.wait = t.wait;
+    rep.lanes = t.lanes;
     rep.rebuilds = sim.rebuilds() - rebuilds0;
     rep.particle_steps_per_second = static_cast<double>(r.particles) * static_cast<double>(o.steps) / rep.seconds;
     r.repeats.push_back(rep);
@@ -458,7 +491,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
 void print_bench(std::ostream& out, const BenchResult& r) {
   const auto& b = build_info();
   const auto& m = r.median;
-  const double other = std::max(0.0, m.seconds - m.forces - m.walls - m.rebuild - m.integrate - m.analysis);
+  const double other = std::max(0.0, m.seconds - m.forces - m.walls - m.rebuild - m.integrate - m.wait - m.analysis);
   auto pct = [&](double s) { return 100.0 * s / m.seconds; };
   char line[512];
   out << "scene " << r.options.scene << ": " << r.description << "\n";
@@ -466,8 +499,9 @@ void print_bench(std::ostream& out, const BenchResult& r) {
                 "  %zu free particles, %zu fixed (%zu active), %zu contacts, %zu neighbour pairs, largest overlap %.3g\n",
                 r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs, r.max_overlap);
   out << line;
-  std::snprintf(line, sizeof line, "  force lanes (the threads' shares): pairs %zu / %zu, contacts %zu / %zu\n",
-                r.lane_pairs[0], r.lane_pairs[1], r.lane_contacts[0], r.lane_contacts[1]);
+  std::snprintf(line, sizeof line,
+                "  force lanes (the threads' shares): pairs %zu / %zu, contacts %zu / %zu, time %.1f %% / %.1f %%\n",
+                r.lane_pairs[0], r.lane_pairs[1], r.lane_contacts[0], r.lane_contacts[1], pct(m.lanes[0]), pct(m.lanes[1]));
   out << line;
   std::snprintf(line, sizeof line, "  %llu steps x %d repeats on %d thread(s), energy tracking %s, analysis every %llu steps\n",
                 static_cast<unsigned long long>(r.options.steps), r.options.repeat, r.options.threads,
@@ -488,10 +522,10 @@ void print_bench(std::ostream& out, const BenchResult& r) {
                 r.array_bytes_per_particle, r.rss_bytes_per_particle);
   out << line;
   std::snprintf(line, sizeof line,
-                "time split                  contacts %.1f %%, neighbour search %.1f %% (%llu rebuilds), walls %.1f %%, "
-                "integration %.1f %%, analysis %.2f %%, other %.1f %%\n",
+                "time split (thread 0)       contacts %.1f %%, neighbour search %.1f %% (%llu rebuilds), walls %.1f %%, "
+                "integration %.1f %%, waiting for other threads %.1f %%, analysis %.2f %%, other %.1f %%\n",
                 pct(m.forces), pct(m.rebuild), static_cast<unsigned long long>(m.rebuilds), pct(m.walls),
-                pct(m.integrate), pct(m.analysis), pct(other));
+                pct(m.integrate), pct(m.wait), pct(m.analysis), pct(other));
   out << line;
 }
 
@@ -517,13 +551,13 @@ void print_bench_json(std::ostream& out, const BenchResult& r) {
                 "  \"particle_steps_per_second\": %.6g, \"ns_per_particle_step_per_thread\": %.6g,\n"
                 "  \"memory_bytes_per_particle\": {\"counted\": %.1f, \"rss_growth\": %.1f},\n"
                 "  \"split_seconds\": {\"total\": %.6g, \"contacts\": %.6g, \"neighbour_search\": %.6g, \"walls\": %.6g, "
-                "\"integration\": %.6g, \"analysis\": %.6g},\n  \"rebuilds\": %llu,\n  \"repeats\": [",
+                "\"integration\": %.6g, \"waiting\": %.6g, \"analysis\": %.6g},\n  \"rebuilds\": %llu,\n  \"repeats\": [",
                 r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs, r.lane_pairs[0],
                 r.lane_pairs[1], r.lane_contacts[0], r.lane_contacts[1],
                 static_cast<unsigned long long>(r.options.steps), r.options.repeat, r.options.threads,
                 r.options.energy ? "true" : "false", static_cast<unsigned long long>(r.options.analysis_every),
                 m.particle_steps_per_second, r.ns_per_particle_step_per_thread, r.array_bytes_per_particle,
-                r.rss_bytes_per_particle, m.seconds, m.forces, m.rebuild, m.walls, m.integrate, m.analysis,
+                r.rss_bytes_per_particle, m.seconds, m.forces, m.rebuild, m.walls, m.integrate, m.wait, m.analysis,
                 static_cast<unsigned long long>(m.rebuilds));
   out << line;
   for (std::size_t k = 0; k < r.repeats.size(); ++k) {

@@ -243,8 +243,12 @@ void Simulation::run_steps(std::uint64_t steps) {
   // Each thread integrates a share of the free particles and a share of the trailing wall
   // particles (a rough wall's, appended after the bed), which cost far less: equal shares of
   // all slots would leave one thread all the free ones. Who integrates a particle changes no bit.
+  // On as many threads as lanes, thread t integrates the particles whose contacts lane t sums
+  // (the lanes' split): their positions, velocities and force sums then stay in that core's
+  // cache from step to step, and only the slab at the split crosses between the cores.
   std::size_t n_lead = n;
   while (n_lead > 0 && p_.fixed(n_lead - 1)) --n_lead;
+  const std::size_t lane_cut = std::min(resolved_lane_split(), n_lead);
   const double limit2 = 0.25 * s_.skin * s_.skin;
   prepare_lanes();
   moved_flags_.assign(static_cast<std::size_t>(threads), 0);
@@ -258,7 +262,8 @@ void Simulation::run_steps(std::uint64_t steps) {
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const auto [b, e] = share(n_lead, t, nt);
+    const auto [b, e] = nt == kLanes ? std::pair<std::size_t, std::size_t>{t == 0 ? 0 : lane_cut, t == 0 ? lane_cut : n_lead}
+                                     : share(n_lead, t, nt);
     const auto [bw, ew] = share(n - n_lead, t, nt);
     const auto integrate_own = [&, b = b, e = e, bw = bw, ew = ew](bool finish, bool start, double a) {
       const double c = std::cos(a), s = std::sin(a);
@@ -268,19 +273,41 @@ void Simulation::run_steps(std::uint64_t steps) {
     double angle = angle0;  // every thread accumulates the same angle, step by step
     Clock::time_point ta{}, tb{}, tc{}, td{};
     const auto sec = [](Clock::time_point x, Clock::time_point y) { return std::chrono::duration<double>(y - x).count(); };
+    // This thread's time blocked at barriers and at the serial sections others run (timing on;
+    // one thread waits for no one).
+    const bool time_waits = timing && nt > 1;
+    double waited = 0.0;
+    const auto barrier = [&] {
+      const auto w0 = time_waits ? Clock::now() : Clock::time_point{};
+#pragma omp barrier
+      if (time_waits) waited += sec(w0, Clock::now());
+    };
+    // Around a single: the time spent there less the time this thread ran its body.
+    Clock::time_point s0{};
+    double inside = 0.0;
+    const auto single_begins = [&] {
+      inside = 0.0;
+      if (time_waits) s0 = Clock::now();
+    };
+    const auto single_ends = [&] {
+      if (time_waits) waited += sec(s0, Clock::now()) - inside;
+    };
     if (timing && t == 0) ta = Clock::now();
     if (omega != 0.0) angle += omega * dt;
     moved_flags_[static_cast<std::size_t>(t)] = integrate_own(false, true, angle) ? 1 : 0;
     if (timing && t == 0) timers_.integrate += sec(ta, Clock::now());
     for (std::uint64_t step = 0; step < steps; ++step) {
       if (timing && t == 0) tb = Clock::now();
-#pragma omp barrier
+      const double waited_b = waited;
+      barrier();
       bool any = false;
       for (int k = 0; k < nt; ++k) any = any || moved_flags_[static_cast<std::size_t>(k)];
       if (any) {  // the same on every thread
         // The rebuild: binning serial, the pair search in one part per thread, the rest serial.
+        single_begins();
 #pragma omp single
         {
+          const auto i0 = Clock::now();
           try {
             part_pairs_.resize(static_cast<std::size_t>(nt));
             part_failures_.assign(static_cast<std::size_t>(nt), nullptr);
@@ -288,7 +315,9 @@ void Simulation::run_steps(std::uint64_t steps) {
           } catch (...) {
             rebuild_failure = std::current_exception();
           }
+          inside = sec(i0, Clock::now());
         }
+        single_ends();
         if (rebuild_failure) break;
         try {
           auto& part = part_pairs_[static_cast<std::size_t>(t)];
@@ -297,9 +326,11 @@ void Simulation::run_steps(std::uint64_t steps) {
         } catch (...) {
           part_failures_[static_cast<std::size_t>(t)] = std::current_exception();
         }
-#pragma omp barrier
+        barrier();
+        single_begins();
 #pragma omp single
         {
+          const auto i0 = Clock::now();
           try {
             for (const auto& f : part_failures_)
               if (f) std::rethrow_exception(f);
@@ -307,19 +338,23 @@ void Simulation::run_steps(std::uint64_t steps) {
           } catch (...) {
             rebuild_failure = std::current_exception();
           }
+          inside = sec(i0, Clock::now());
         }
+        single_ends();
         if (rebuild_failure) break;
       }
       if (timing && t == 0) tc = Clock::now();
+      const double waited_c = waited;
       try {
         for (int l = t; l < kLanes; l += nt) run_lane(l, step + 1 == steps);
       } catch (...) {
 #pragma omp critical(dem_run_failure)
         if (!lane_failure) lane_failure = std::current_exception();
       }
-#pragma omp barrier
+      barrier();
       if (lane_failure) break;
       if (timing && t == 0) td = Clock::now();
+      const double waited_d = waited;
       // The lanes' totals are final and are not touched again before the next barrier.
       if (t == 0) finish_lanes();
       const bool last = step + 1 == steps;
@@ -327,15 +362,19 @@ void Simulation::run_steps(std::uint64_t steps) {
       const bool moved = integrate_own(true, !last, angle);
       if (!last) moved_flags_[static_cast<std::size_t>(t)] = moved ? 1 : 0;
       if (timing && t == 0) {
-        // Thread 0's own integration; the wait for the other thread and the rebuilds count as
-        // neighbour search, the lanes (to the slower one) as contacts and walls.
+        // Thread 0's own integration, rebuilds and lanes; its waits for the other threads apart.
         timers_.integrate += sec(td, Clock::now());
-        timers_.rebuild += sec(tb, tc);
-        split_force_time(sec(tc, td));
+        timers_.rebuild += sec(tb, tc) - (waited_c - waited_b);
+        split_force_time(sec(tc, td) - (waited_d - waited_c));
+        timers_.wait += waited_d - waited_b;
       }
     }
 #pragma omp single
     fixed_angle_ = angle;
+    if (timing) {
+#pragma omp critical(dem_step_timers)
+      timers_.wait_threads += waited;
+    }
   }
   if (rebuild_failure || lane_failure) lane_buffers_clean_ = false;  // they may hold partial sums
   if (rebuild_failure) std::rethrow_exception(rebuild_failure);

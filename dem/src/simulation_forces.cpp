@@ -22,6 +22,15 @@ double seconds_since(Clock::time_point t0) {
 }
 }  // namespace
 
+std::size_t Simulation::resolved_lane_split() const {
+  if (lane_split_ != kMedianSplit) return lane_split_;
+  std::size_t free_count = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) free_count += p_.fixed(i) ? 0 : 1;
+  std::size_t split = 0;
+  for (std::size_t seen = 0; split < p_.size() && seen < free_count / 2; ++split) seen += p_.fixed(split) ? 0 : 1;
+  return split;
+}
+
 void Simulation::refresh_pair_constants() {
   const bool mass_fault = law_.parameters().faults.mass_not_reduced;
   pair_constants_.resize(pairs_.size());
@@ -38,13 +47,7 @@ void Simulation::refresh_pair_constants() {
   // free particle), lane 1 the rest. The split never depends on the skin, so a listed pair that
   // does not touch adds nothing anywhere and the skin (and the rebuild times it sets) changes no
   // bit of the sums.
-  std::size_t split = lane_split_;
-  if (split == kMedianSplit) {
-    std::size_t free_count = 0;
-    for (std::size_t i = 0; i < p_.size(); ++i) free_count += p_.fixed(i) ? 0 : 1;
-    split = 0;
-    for (std::size_t seen = 0; split < p_.size() && seen < free_count / 2; ++split) seen += p_.fixed(split) ? 0 : 1;
-  }
+  const std::size_t split = resolved_lane_split();
   static_assert(kLanes == 2);
   const auto lane_of = [split](std::size_t i) { return i < split ? 0 : 1; };
   lanes_.resize(kLanes);
@@ -496,9 +499,10 @@ void Simulation::finish_lanes() {
 void Simulation::split_force_time(double seconds) {
   // The loop's wall time, shared between pairs and walls by the lanes' own measures.
   double ps = 0.0, ws = 0.0;
-  for (const auto& l : lanes_) {
-    ps += l.pair_seconds;
-    ws += l.wall_seconds;
+  for (std::size_t k = 0; k < lanes_.size(); ++k) {
+    ps += lanes_[k].pair_seconds;
+    ws += lanes_[k].wall_seconds;
+    timers_.lanes[k] += lanes_[k].pair_seconds + lanes_[k].wall_seconds;
   }
   const double wall_share = ps + ws > 0.0 ? ws / (ps + ws) : 0.0;
   timers_.walls += seconds * wall_share;

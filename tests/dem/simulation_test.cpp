@@ -2,6 +2,7 @@
 // rebuilds and after contacts open, fixed particles, the measured order of velocity Verlet.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "dem/simulation.hpp"
@@ -149,4 +150,42 @@ TEST(Simulation, VelocityVerletIsSecondOrderOnAFreeFlight) {
   const double t = sim.time();
   EXPECT_NEAR(sim.particles().z[0], 1.0 + 2.0 * t - 0.5 * 9.81 * t * t, 1e-12);
   EXPECT_NEAR(sim.particles().x[0], 0.3 * t, 1e-12);
+}
+
+TEST(Simulation, StepTimersSplitThreadZerosTimeWithoutCountingAnyPartTwice) {
+  // The timers are disjoint parts of thread 0's time in run(): their sum cannot exceed it, and
+  // a thread alone waits for no one. (Counting a barrier's wait also in the rebuild or the
+  // force time, as before, breaks the first; the check is an identity, not a speed.)
+  for (int threads : {1, 2}) {
+    dem::Particles p;
+    for (int a = 0; a < 8; ++a)
+      for (int b = 0; b < 8; ++b)
+        for (int c = 0; c < 6; ++c) p.add({2.05e-3 * a, 2.05e-3 * b, 1.02e-3 + 2.05e-3 * c}, 1e-3, 1308.0);
+    dem::ContactParameters cp;
+    cp.collision_time = 1e-3;
+    dem::SimulationSettings s;
+    s.dt = cp.collision_time / 20.0;
+    s.skin = 2e-5;  // rebuilds every few steps: the serial sections are timed too
+    s.threads = threads;
+    dem::Simulation sim(std::move(p), cp, s);
+    sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, 0.7});
+    sim.set_timing(true);
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.run(3000);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const dem::StepTimers& t = sim.timers();
+    EXPECT_GT(sim.rebuilds(), 100u);
+    const double parts = t.forces + t.walls + t.rebuild + t.integrate + t.wait;
+    EXPECT_LE(parts, elapsed) << threads << " thread(s)";
+    EXPECT_GT(parts, 0.5 * elapsed) << threads << " thread(s): the parts leave most of the time out";
+    EXPECT_GT(t.lanes[0] + t.lanes[1], 0.0);
+    for (double v : {t.forces, t.walls, t.rebuild, t.integrate, t.wait}) EXPECT_GE(v, 0.0);
+    if (threads == 1) {
+      EXPECT_EQ(t.wait, 0.0);
+      EXPECT_EQ(t.wait_threads, 0.0);
+    } else {
+      EXPECT_GT(t.wait, 0.0);
+      EXPECT_GE(t.wait_threads, t.wait);
+    }
+  }
 }

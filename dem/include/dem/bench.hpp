@@ -62,7 +62,8 @@ struct BenchOptions {
 
 struct BenchRepeat {
   double seconds = 0, particle_steps_per_second = 0;
-  double forces = 0, walls = 0, rebuild = 0, integrate = 0, analysis = 0;  // seconds
+  double forces = 0, walls = 0, rebuild = 0, integrate = 0, wait = 0, analysis = 0;  // seconds (thread 0's)
+  std::array<double, 2> lanes{};  // seconds in each force lane
   std::uint64_t rebuilds = 0;
 };
 

@@ -51,12 +51,17 @@ struct EnergyLedger {
 };
 
 // Wall-clock seconds spent in the parts of step(), accumulated only while timing is on (off by
-// default; timing reads a clock and changes no arithmetic). forces: the pair part of the force
-// loop and the lane reduction; walls: the wall-contact part of the force loop (the two share
-// the loop's wall time by the lanes' own measures); rebuild: the displacement check and the
-// neighbour-list rebuilds; integrate: kicks, drift and placing the fixed particles.
+// default; timing reads a clock and changes no arithmetic), from thread 0. forces: the pair part
+// of the force loop and the lane reduction; walls: the wall-contact part of the force loop (the
+// two share the loop's wall time by the lanes' own measures); rebuild: the displacement check and
+// the neighbour-list rebuilds; integrate: kicks, drift and placing the fixed particles.
+// wait: thread 0's time blocked at the step's barriers and at the serial sections another thread
+// runs (the other four are thread 0's work without it); wait_threads: the same summed over all
+// threads. A perfectly balanced run spends neither.
 struct StepTimers {
   double forces = 0.0, walls = 0.0, rebuild = 0.0, integrate = 0.0;
+  double wait = 0.0, wait_threads = 0.0;
+  std::array<double, 2> lanes{};  // each force lane's own time (pairs and walls), on whichever thread
 };
 
 struct SimulationSettings {
@@ -168,6 +173,7 @@ class Simulation {
   // Touching contacts depend on neither skin nor threads, and re-sorts come at fixed steps.
   static constexpr std::size_t kMedianSplit = SIZE_MAX;
   std::size_t lane_split_ = kMedianSplit;
+  std::size_t resolved_lane_split() const;  // lane_split_, with the median worked out
   void balance_lanes();
   // rebuild() in three parts, for the threads of run(): rebuild_begin(angle) (serial: every
   // wall particle placed at the wall's angle, active wall particles, cell binning),
