@@ -482,6 +482,8 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   for (std::size_t l = 0; l < 2; ++l) {
     r.lane_pairs[l] = lanes[l].pairs;
     r.lane_contacts[l] = lanes[l].contacts;
+    r.lane_lo[l] = lanes[l].lo;
+    r.lane_hi[l] = lanes[l].hi;
   }
   r.max_overlap = sim.max_overlap();
   r.active_fixed = sim.active_fixed();
@@ -500,8 +502,10 @@ void print_bench(std::ostream& out, const BenchResult& r) {
                 r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs, r.max_overlap);
   out << line;
   std::snprintf(line, sizeof line,
-                "  force lanes (the threads' shares): pairs %zu / %zu, contacts %zu / %zu, time %.1f %% / %.1f %%\n",
-                r.lane_pairs[0], r.lane_pairs[1], r.lane_contacts[0], r.lane_contacts[1], pct(m.lanes[0]), pct(m.lanes[1]));
+                "  force lanes (the threads' shares): pairs %zu / %zu, contacts %zu / %zu, time %.1f %% / %.1f %%, "
+                "slots [%zu, %zu) / [%zu, %zu)\n",
+                r.lane_pairs[0], r.lane_pairs[1], r.lane_contacts[0], r.lane_contacts[1], pct(m.lanes[0]), pct(m.lanes[1]),
+                r.lane_lo[0], r.lane_hi[0], r.lane_lo[1], r.lane_hi[1]);
   out << line;
   std::snprintf(line, sizeof line, "  %llu steps x %d repeats on %d thread(s), energy tracking %s, analysis every %llu steps\n",
                 static_cast<unsigned long long>(r.options.steps), r.options.repeat, r.options.threads,

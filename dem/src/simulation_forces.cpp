@@ -99,6 +99,8 @@ std::array<Simulation::LaneLoad, 2> Simulation::lane_loads() const {
     const Lane& lane = lanes_[l];
     out[l].pairs = lane.pair_end - lane.pair_begin;
     out[l].contacts = lane.contacts;
+    out[l].lo = lane.lo;
+    out[l].hi = lane.hi;
   }
   return out;
 }

@@ -74,6 +74,7 @@ struct BenchResult {
   std::size_t fixed = 0, active_fixed = 0;
   std::size_t contacts = 0, neighbour_pairs = 0;
   std::array<std::size_t, 2> lane_pairs{}, lane_contacts{};  // the force lanes' shares, at the end
+  std::array<std::size_t, 2> lane_lo{}, lane_hi{};           // the slots each lane's contacts touch
   double max_overlap = 0;
   std::vector<BenchRepeat> repeats;
   BenchRepeat median;                    // median throughput; the split of that repeat

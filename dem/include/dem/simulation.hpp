@@ -150,6 +150,7 @@ class Simulation {
   // and walls) of the last step.
   struct LaneLoad {
     std::size_t pairs = 0, contacts = 0;
+    std::size_t lo = 0, hi = 0;  // the particle slots its contacts touch, [lo, hi)
   };
   std::array<LaneLoad, 2> lane_loads() const;
   double max_overlap() const { return max_overlap_; }  // largest δ/(r_i + r_j)
