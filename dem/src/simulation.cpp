@@ -262,8 +262,8 @@ void Simulation::run_steps(std::uint64_t steps) {
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const auto [b, e] = nt == kLanes ? std::pair<std::size_t, std::size_t>{t == 0 ? 0 : lane_cut, t == 0 ? lane_cut : n_lead}
-                                     : share(n_lead, t, nt);
+    const std::pair<std::size_t, std::size_t> lane_share{t == 0 ? 0 : lane_cut, t == 0 ? lane_cut : n_lead};
+    const auto [b, e] = nt == kLanes ? lane_share : share(n_lead, t, nt);
     const auto [bw, ew] = share(n - n_lead, t, nt);
     const auto integrate_own = [&, b = b, e = e, bw = bw, ew = ew](bool finish, bool start, double a) {
       const double c = std::cos(a), s = std::sin(a);
