@@ -240,7 +240,7 @@ void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std
   const double skin = sim.settings().skin;
   // Wall seconds of o.steps on t threads, and the threads' summed waits for one another.
   struct Round {
-    double seconds, wait_threads;
+    double seconds, wait_threads, wait0;  // wait0: thread 0's own
   };
   const auto round = [&](int t) {
     sim.set_cost_settings(skin, t);
@@ -248,7 +248,7 @@ void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std
     sim.set_timing(true);
     const auto t0 = Clock::now();
     sim.run(o.steps);
-    const Round r{since(t0), sim.timers().wait_threads};
+    const Round r{since(t0), sim.timers().wait_threads, sim.timers().wait};
     sim.set_timing(false);
     return r;
   };
@@ -258,7 +258,7 @@ void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std
   // slowed core) and work inflation (the threads' working time over the one thread's: shared
   // caches and memory, data crossing between cores).
   std::vector<Round> one{round(1)}, many;
-  std::vector<double> eff, waiting, inflation;
+  std::vector<double> eff, waiting, inflation, waiting0;
   for (int r = 0; r < o.repeat; ++r) {
     many.push_back(round(threads));
     one.push_back(round(1));
@@ -266,11 +266,13 @@ void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std
     const Round& m = many.back();
     eff.push_back(t1 / (threads * m.seconds));
     waiting.push_back(m.wait_threads / (threads * m.seconds));
+    waiting0.push_back(m.wait0 / m.seconds);
     inflation.push_back((threads * m.seconds - m.wait_threads) / t1);
     log << "bench: round " << r + 1
         << fmt(": 1 thread %.4g, %.0f threads %.4g particle-steps/s", rate(one[one.size() - 2]), threads, rate(m))
-        << fmt(", efficiency %.3f (waiting %.1f %% of the threads' time, work inflation %.3f)\n", eff.back(),
-               100 * waiting.back(), inflation.back())
+        << fmt(", efficiency %.3f (waiting %.1f %% of the threads' time, thread 0 %.1f %%;", eff.back(),
+               100 * waiting.back(), 100 * waiting0.back())
+        << fmt(" work inflation %.3f)\n", inflation.back())
         << std::flush;
   }
   const auto median = [](std::vector<double> v) {
@@ -280,7 +282,8 @@ void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std
   const auto [lo, hi] = std::minmax_element(eff.begin(), eff.end());
   log << fmt("bench: thread study: efficiency median %.3f (min %.3f, max %.3f)", median(eff), *lo, *hi)
       << fmt(" over %.0f rounds; ", static_cast<double>(eff.size()))
-      << fmt("median waiting %.1f %%, median work inflation %.3f\n", 100 * median(waiting), median(inflation));
+      << fmt("median waiting %.1f %% (thread 0 %.1f %%), median work inflation %.3f\n", 100 * median(waiting),
+             100 * median(waiting0), median(inflation));
   log << "bench: thread study ends\n" << std::flush;
   sim.set_cost_settings(skin, threads);
 }
