@@ -3,6 +3,8 @@
 #include "dem/binary_io.hpp"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -243,12 +245,24 @@ void Simulation::run_steps(std::uint64_t steps) {
   // Each thread integrates a share of the free particles and a share of the trailing wall
   // particles (a rough wall's, appended after the bed), which cost far less: equal shares of
   // all slots would leave one thread all the free ones. Who integrates a particle changes no bit.
-  // On as many threads as lanes, thread t integrates the particles whose contacts lane t sums
-  // (the lanes' split): their positions, velocities and force sums then stay in that core's
-  // cache from step to step, and only the slab at the split crosses between the cores.
+  // On as many threads as lanes, thread 0 integrates the particles below a cut and thread 1 the
+  // rest. The cut starts at the lanes' split, so each thread's particles stay in its own cache
+  // (their forces are in its lane's buffer). It then moves to where both threads reach the
+  // step's first barrier together: thread 1 also sums the slab above the split from thread 0's
+  // buffer, so balance lies above the split (docs/performance.md, session 6).
   std::size_t n_lead = n;
   while (n_lead > 0 && p_.fixed(n_lead - 1)) --n_lead;
   const std::size_t lane_cut = std::min(resolved_lane_split(), n_lead);
+  if (integration_cut_for_ != lane_cut || integration_cut_ > n_lead) {
+    integration_cut_ = lane_cut;
+    integration_cut_for_ = lane_cut;
+  }
+  std::size_t cut = integration_cut_;  // changed by thread 0 only, before the second barrier
+  // Each thread's waits at the two barriers of the steps so far (one writer each).
+  struct alignas(64) WaitSlot {
+    std::atomic<double> seconds{0.0};
+  };
+  std::array<WaitSlot, kLanes> balance_waits;
   const double limit2 = 0.25 * s_.skin * s_.skin;
   prepare_lanes();
   moved_flags_.assign(static_cast<std::size_t>(threads), 0);
@@ -262,10 +276,11 @@ void Simulation::run_steps(std::uint64_t steps) {
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const std::pair<std::size_t, std::size_t> lane_share{t == 0 ? 0 : lane_cut, t == 0 ? lane_cut : n_lead};
-    const auto [b, e] = nt == kLanes ? lane_share : share(n_lead, t, nt);
+    const bool balance = nt == kLanes;
     const auto [bw, ew] = share(n - n_lead, t, nt);
-    const auto integrate_own = [&, b = b, e = e, bw = bw, ew = ew](bool finish, bool start, double a) {
+    const auto integrate_own = [&, bw = bw, ew = ew](bool finish, bool start, double a) {
+      const auto [b, e] = balance ? std::pair<std::size_t, std::size_t>{t == 0 ? 0 : cut, t == 0 ? cut : n_lead}
+                                  : share(n_lead, t, nt);
       const double c = std::cos(a), s = std::sin(a);
       const bool moved = integrate(b, e, finish, start, h, dt, c, s, limit2);
       return integrate(n_lead + bw, n_lead + ew, finish, start, h, dt, c, s, limit2) || moved;
@@ -276,11 +291,33 @@ void Simulation::run_steps(std::uint64_t steps) {
     // This thread's time blocked at barriers and at the serial sections others run (timing on;
     // one thread waits for no one).
     const bool time_waits = timing && nt > 1;
-    double waited = 0.0;
-    const auto barrier = [&] {
-      const auto w0 = time_waits ? Clock::now() : Clock::time_point{};
+    double waited = 0.0, balance_waited = 0.0;
+    // main: one of the step's two barriers, whose waits steer the integration cut.
+    const auto barrier = [&](bool main) {
+      const bool clock = time_waits || (balance && main);
+      const auto w0 = clock ? Clock::now() : Clock::time_point{};
 #pragma omp barrier
-      if (time_waits) waited += sec(w0, Clock::now());
+      if (!clock) return;
+      const double w = sec(w0, Clock::now());
+      if (time_waits) waited += w;
+      if (balance && main) {
+        balance_waited += w;
+        balance_waits[static_cast<std::size_t>(t)].seconds.store(balance_waited, std::memory_order_relaxed);
+      }
+    };
+    // Thread 0, every kBalanceSteps steps: the cut moves towards the thread that waited longer
+    // since the last move (it has work to spare). Read by the other thread only after the next
+    // barrier.
+    constexpr std::uint64_t kBalanceSteps = 16;
+    constexpr std::size_t kBalanceMove = 16;
+    double seen0 = 0.0, seen1 = 0.0;
+    const auto steer_cut = [&] {
+      const double w0 = balance_waits[0].seconds.load(std::memory_order_relaxed);
+      const double w1 = balance_waits[1].seconds.load(std::memory_order_relaxed);
+      if (w0 - seen0 > w1 - seen1) cut = std::min(n_lead, cut + kBalanceMove);
+      else if (w1 - seen1 > w0 - seen0) cut = cut > kBalanceMove ? cut - kBalanceMove : 0;
+      seen0 = w0;
+      seen1 = w1;
     };
     // Around a single: the time spent there less the time this thread ran its body.
     Clock::time_point s0{};
@@ -299,7 +336,7 @@ void Simulation::run_steps(std::uint64_t steps) {
     for (std::uint64_t step = 0; step < steps; ++step) {
       if (timing && t == 0) tb = Clock::now();
       const double waited_b = waited;
-      barrier();
+      barrier(true);
       bool any = false;
       for (int k = 0; k < nt; ++k) any = any || moved_flags_[static_cast<std::size_t>(k)];
       if (any) {  // the same on every thread
@@ -326,7 +363,7 @@ void Simulation::run_steps(std::uint64_t steps) {
         } catch (...) {
           part_failures_[static_cast<std::size_t>(t)] = std::current_exception();
         }
-        barrier();
+        barrier(false);
         single_begins();
 #pragma omp single
         {
@@ -351,7 +388,8 @@ void Simulation::run_steps(std::uint64_t steps) {
 #pragma omp critical(dem_run_failure)
         if (!lane_failure) lane_failure = std::current_exception();
       }
-      barrier();
+      if (balance && t == 0 && (step + 1) % kBalanceSteps == 0) steer_cut();
+      barrier(false);
       if (lane_failure) break;
       if (timing && t == 0) td = Clock::now();
       const double waited_d = waited;
@@ -370,7 +408,10 @@ void Simulation::run_steps(std::uint64_t steps) {
       }
     }
 #pragma omp single
-    fixed_angle_ = angle;
+    {
+      fixed_angle_ = angle;
+      integration_cut_ = cut;
+    }
     if (timing) {
 #pragma omp critical(dem_step_timers)
       timers_.wait_threads += waited;

@@ -195,6 +195,11 @@ class Simulation {
   bool integrate(std::size_t begin, std::size_t end, bool finish, bool start, double half_dt,
                  double dt, double cos_a, double sin_a, double limit2);
   std::vector<char> moved_flags_;  // per thread, this step
+  // On two threads, where thread 0's share of the integration ends. It starts at the lanes'
+  // split and moves, step by step, towards the point where the two threads wait equally long
+  // at the step's barriers; who integrates a particle changes no bit. Kept from one run() to
+  // the next while the lanes' split it was found for stays.
+  std::size_t integration_cut_ = 0, integration_cut_for_ = SIZE_MAX;
   void mark_active_fixed();
   // The force loop runs in a fixed number of lanes, each over the contacts of a fixed share of
   // the particles with its own accumulators, summed in lane order: bit-identical results on any
