@@ -258,7 +258,8 @@ void Simulation::run_steps(std::uint64_t steps) {
     integration_cut_for_ = lane_cut;
   }
   std::size_t cut = integration_cut_;  // changed by thread 0 only, before the second barrier
-  // Each thread's waits at the two barriers of the steps so far (one writer each).
+  // Each thread's waits at the steps' first barrier so far (one writer each). The second waits
+  // for the slower force lane, which no cut can change.
   struct alignas(64) WaitSlot {
     std::atomic<double> seconds{0.0};
   };
@@ -292,7 +293,7 @@ void Simulation::run_steps(std::uint64_t steps) {
     // one thread waits for no one).
     const bool time_waits = timing && nt > 1;
     double waited = 0.0, balance_waited = 0.0;
-    // main: one of the step's two barriers, whose waits steer the integration cut.
+    // main: the step's first barrier, whose waits steer the integration cut.
     const auto barrier = [&](bool main) {
       const bool clock = time_waits || (balance && main);
       const auto w0 = clock ? Clock::now() : Clock::time_point{};
