@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Carries the long study (scripts/study.sh) across machines: out/ is not kept when a session
 # ends on a new machine, so each run's checkpoint, partial run file, log and outputs are packed
-# into study-state/<run>.tar.xz, which is committed (about 0.8 MB per 4,330-particle run).
+# into study-state/<run>.tar.xz, which is committed (about 0.8 MB per 4,330-particle run while it
+# runs, 1.7 MB once finished).
 #   scripts/study-state.sh save       pack every run in out/study (the study keeps running)
 #   scripts/study-state.sh restore    unpack every packed run that out/study does not hold yet
 # Packing the files of a running study is safe: its tumbler processes are stopped while the files
@@ -39,9 +40,10 @@ save() {
   local name n=0
   for name in $(runs_in "$out"); do
     mkdir -p "$copy/$name"
-    # The files of one run: <run>.h5*, <run>.log, <run>.failed, <run>_* (drift tables, pictures).
+    # The files of one run: <run>.h5*, .xmf, .log, .failed and its drift tables <run>_*.csv. Not
+    # its pictures (0.5 MB a run): those worth keeping go to docs/figures.
     cp -p "$out/$name".* "$copy/$name"/ 2>/dev/null || true
-    cp -p "$out/$name"_* "$copy/$name"/ 2>/dev/null || true
+    cp -p "$out/$name"_*.csv "$copy/$name"/ 2>/dev/null || true
     rm -f "$copy/$name/$name".h5.ckpt.tmp
     n=$((n + 1))
   done

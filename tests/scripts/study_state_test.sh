@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # scripts/study-state.sh: a saved study restores byte for byte on an empty out folder, a run the
-# folder already holds is never replaced, and a stray temporary checkpoint is not packed.
+# folder already holds is never replaced, and neither a stray temporary checkpoint nor a picture
+# is packed.
 set -euo pipefail
 script=$1
 work=$(mktemp -d)
@@ -12,6 +13,7 @@ head -c 5000 /dev/urandom > "$STUDY_OUT/run-a.h5.partial"
 echo "log a" > "$STUDY_OUT/run-a.log"
 echo "x,n" > "$STUDY_OUT/run-a_drift_early.csv"
 head -c 300 /dev/urandom > "$STUDY_OUT/run-a.h5.ckpt.tmp"
+head -c 300 /dev/urandom > "$STUDY_OUT/run-a_surface.png"   # pictures are not packed
 head -c 7000 /dev/urandom > "$STUDY_OUT/run-b.h5"
 echo "log b" > "$STUDY_OUT/run-b.log"
 head -c 100 /dev/urandom > "$STUDY_OUT/run-ab.h5"   # a name that extends another's
