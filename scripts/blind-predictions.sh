@@ -31,7 +31,9 @@ for csv in "$dir"/*_drift_early.csv; do
   # The achieved fill from the run file (a killed run may not have flushed its log).
   # The run holds its file open: read it without HDF5's file lock (the attribute was written at
   # the start and never changes).
-  fill=$(HDF5_USE_FILE_LOCKING=FALSE h5dump -a /achieved_fill "$dir/$run.h5.partial" 2>/dev/null |
+  file=$dir/$run.h5.partial
+  [[ -f $file ]] || file=$dir/$run.h5   # finished
+  fill=$(HDF5_USE_FILE_LOCKING=FALSE h5dump -a /achieved_fill "$file" 2>/dev/null |
     sed -n 's/^ *(0): *\([0-9.]*\).*/\1/p' || true)
   # Recorded already: the same run with the same settled bed. A run started again from scratch
   # whose bed settled differently (another order of sums) is another realization: a new row.
