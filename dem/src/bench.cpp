@@ -179,6 +179,12 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   std::snprintf(buf, sizeof buf, f, a, b, c);
   return buf;
 }
+
+// The middle value (the upper of the two middle ones for an even count).
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
 }  // namespace
 
 namespace {
@@ -221,12 +227,11 @@ void order_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std:
           << fmt(", %.0f contacts\n", static_cast<double>(sim.contact_count())) << std::flush;
     }
   for (int k = 0; k < 3; ++k) {
-    std::sort(ns[k].begin(), ns[k].end());
+    const auto [lo, hi] = std::minmax_element(ns[k].begin(), ns[k].end());
     log << "bench: order " << names[k] << fmt(": median %.1f ns/particle-step (min %.1f, max %.1f)\n",
-                                              ns[k][ns[k].size() / 2], ns[k].front(), ns[k].back());
+                                              median_of(ns[k]), *lo, *hi);
   }
-  std::sort(resort_s.begin(), resort_s.end());
-  log << fmt("bench: one re-sort of the shuffled bed: median %.4g s\n", resort_s[resort_s.size() / 2]);
+  log << fmt("bench: one re-sort of the shuffled bed: median %.4g s\n", median_of(resort_s));
   log << "bench: order study ends\n" << std::flush;
   sim.set_resort_every(every);
 }
@@ -275,15 +280,11 @@ void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std
         << fmt(" work inflation %.3f)\n", inflation.back())
         << std::flush;
   }
-  const auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
   const auto [lo, hi] = std::minmax_element(eff.begin(), eff.end());
-  log << fmt("bench: thread study: efficiency median %.3f (min %.3f, max %.3f)", median(eff), *lo, *hi)
+  log << fmt("bench: thread study: efficiency median %.3f (min %.3f, max %.3f)", median_of(eff), *lo, *hi)
       << fmt(" over %.0f rounds; ", static_cast<double>(eff.size()))
-      << fmt("median waiting %.1f %% (thread 0 %.1f %%), median work inflation %.3f\n", 100 * median(waiting),
-             100 * median(waiting0), median(inflation));
+      << fmt("median waiting %.1f %% (thread 0 %.1f %%), median work inflation %.3f\n", 100 * median_of(waiting),
+             100 * median_of(waiting0), median_of(inflation));
   log << "bench: thread study ends\n" << std::flush;
   sim.set_cost_settings(skin, threads);
 }

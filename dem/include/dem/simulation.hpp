@@ -197,7 +197,7 @@ class Simulation {
   std::vector<char> moved_flags_;  // per thread, this step
   // On two threads, where thread 0's share of the integration ends. It starts at the lanes'
   // split and moves, step by step, towards the point where the two threads wait equally long
-  // at the step's barriers; who integrates a particle changes no bit. Kept from one run() to
+  // at the step's first barrier; who integrates a particle changes no bit. Kept from one run() to
   // the next while the lanes' split it was found for stays.
   std::size_t integration_cut_ = 0, integration_cut_for_ = SIZE_MAX;
   void mark_active_fixed();
