@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Paper-scale averaged trajectories (issue 6 item 4, docs/results.md): the two cases of
-# cases/trajectories/ (R = 7 cm, smooth and rough 2 mm walls, 10 s), one thread each, side by
-# side, resumable; then the reduced model's paper-scale prediction from each early drift window.
+# cases/trajectories/ (R = 7 cm, smooth and rough 2 mm walls, 20 s), one thread each, side by
+# side, resumable; then the reduced model's paper-scale prediction from each run's early (2-6 s)
+# and late (after 3 turns) drift windows.
 #   scripts/paper-trajectories.sh [CHUNK_SECONDS]    outputs in out/paper/
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,6 +26,9 @@ for name in paper-smooth-f30 paper-rough2-f30; do
   [[ -f $f ]] || { echo "$name: not finished (resume: scripts/paper-trajectories.sh)"; continue; }
   fill=$(h5dump -a achieved_fill "$f" | sed -n 's/.*(0): *//p')
   echo "== $name (achieved fill $fill)"
-  out/study/tumbler-paper predict --drift "$f" --drift-group drift_early --radius 0.07 --fill "$fill" \
-    --uncertainty 64 --plots "out/paper/${name}_predicted" | tee "out/paper/${name}_prediction.txt"
+  for window in early late; do
+    echo "-- drift_$window"
+    out/study/tumbler-paper predict --drift "$f" --drift-group "drift_$window" --radius 0.07 --fill "$fill" \
+      --uncertainty 64 --plots "out/paper/${name}_predicted_$window" | tee "out/paper/${name}_prediction_$window.txt"
+  done
 done
