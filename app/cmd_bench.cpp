@@ -33,6 +33,8 @@ void add_bench_command(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--radius", o->radius, "loose scene: tumbler radius [m]")->capture_default_str();
   cmd->add_option("--skin", o->skin, "neighbour skin [m] (0: the case default, 0.1 d_small)")->capture_default_str();
+  cmd->add_option("--near-share", o->near_share, "near lists' skin as a share of the skin, in (0, 1] (0: the default)")
+      ->capture_default_str();
   cmd->add_option("--settle", o->settle,
                   "loose scene: settle the bed by dem::settle for this many seconds first, so that it has contacts "
                   "(0: not settled)")->capture_default_str();

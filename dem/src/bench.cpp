@@ -372,6 +372,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   rss0 = rss_bytes();
   Simulation sim = build_scene(c, std::move(bed));
   if (o.resort_every >= 0) sim.set_resort_every(static_cast<std::uint64_t>(o.resort_every));
+  if (o.near_share > 0.0) sim.set_near_skin_share(o.near_share);
   // A bed read from a file is in its writer's order (LAMMPS's, or ids): measured in that order,
   // the first steps until a re-sort would cost what no run of ours costs (runs re-sort).
   const bool bed_from_file = o.scene == "scaled-smooth" || o.scene == "scaled-rough" || !o.bed_in.empty();
@@ -445,7 +446,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
     BenchRepeat rep;
     sim.reset_timers();
     sim.set_timing(true);
-    const std::uint64_t rebuilds0 = sim.rebuilds();
+    const std::uint64_t rebuilds0 = sim.rebuilds(), near0 = sim.near_builds();
     const auto t0 = Clock::now();
     for (std::uint64_t s = 0; s < o.steps;) {
       // As `tumbler run`: the steps between two analyses in one call (one parallel region).
@@ -468,6 +469,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
     rep.wait = t.wait;
     rep.lanes = t.lanes;
     rep.rebuilds = sim.rebuilds() - rebuilds0;
+    rep.near_builds = sim.near_builds() - near0;
     rep.particle_steps_per_second = static_cast<double>(r.particles) * static_cast<double>(o.steps) / rep.seconds;
     r.repeats.push_back(rep);
     log << fmt("bench: repeat %.0f: %.4g particle-steps/s", k + 1, rep.particle_steps_per_second) << "\n";
@@ -485,6 +487,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   const auto lanes = sim.lane_loads();
   for (std::size_t l = 0; l < 2; ++l) {
     r.lane_pairs[l] = lanes[l].pairs;
+    r.lane_near[l] = lanes[l].near;
     r.lane_contacts[l] = lanes[l].contacts;
     r.lane_lo[l] = lanes[l].lo;
     r.lane_hi[l] = lanes[l].hi;
@@ -506,9 +509,10 @@ void print_bench(std::ostream& out, const BenchResult& r) {
                 r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs, r.max_overlap);
   out << line;
   std::snprintf(line, sizeof line,
-                "  force lanes (the threads' shares): pairs %zu / %zu, contacts %zu / %zu, time %.1f %% / %.1f %%, "
+                "  force lanes (the threads' shares): pairs %zu / %zu, near %zu / %zu, contacts %zu / %zu, time %.1f %% / %.1f %%, "
                 "slots [%zu, %zu) / [%zu, %zu)\n",
-                r.lane_pairs[0], r.lane_pairs[1], r.lane_contacts[0], r.lane_contacts[1], pct(m.lanes[0]), pct(m.lanes[1]),
+                r.lane_pairs[0], r.lane_pairs[1], r.lane_near[0], r.lane_near[1], r.lane_contacts[0], r.lane_contacts[1],
+                pct(m.lanes[0]), pct(m.lanes[1]),
                 r.lane_lo[0], r.lane_hi[0], r.lane_lo[1], r.lane_hi[1]);
   out << line;
   std::snprintf(line, sizeof line, "  %llu steps x %d repeats on %d thread(s), energy tracking %s, analysis every %llu steps\n",
@@ -530,9 +534,10 @@ void print_bench(std::ostream& out, const BenchResult& r) {
                 r.array_bytes_per_particle, r.rss_bytes_per_particle);
   out << line;
   std::snprintf(line, sizeof line,
-                "time split (thread 0)       contacts %.1f %%, neighbour search %.1f %% (%llu rebuilds), walls %.1f %%, "
+                "time split (thread 0)       contacts %.1f %%, neighbour search %.1f %% (%llu rebuilds, %llu near builds), walls %.1f %%, "
                 "integration %.1f %%, waiting for other threads %.1f %%, analysis %.2f %%, other %.1f %%\n",
-                pct(m.forces), pct(m.rebuild), static_cast<unsigned long long>(m.rebuilds), pct(m.walls),
+                pct(m.forces), pct(m.rebuild), static_cast<unsigned long long>(m.rebuilds),
+                static_cast<unsigned long long>(m.near_builds), pct(m.walls),
                 pct(m.integrate), pct(m.wait), pct(m.analysis), pct(other));
   out << line;
 }
@@ -554,19 +559,19 @@ void print_bench_json(std::ostream& out, const BenchResult& r) {
       << "\", \"compiler\": \"" << esc(b.compiler) << "\", \"flags\": \"" << esc(b.compiler_flags) << "\"},\n";
   std::snprintf(line, sizeof line,
                 "  \"particles\": %zu, \"fixed\": %zu, \"active_fixed\": %zu, \"contacts\": %zu, \"neighbour_pairs\": %zu,\n"
-                "  \"lane_pairs\": [%zu, %zu], \"lane_contacts\": [%zu, %zu],\n"
+                "  \"lane_pairs\": [%zu, %zu], \"lane_near\": [%zu, %zu], \"lane_contacts\": [%zu, %zu],\n"
                 "  \"steps\": %llu, \"repeat\": %d, \"threads\": %d, \"energy_tracking\": %s, \"analysis_every\": %llu,\n"
                 "  \"particle_steps_per_second\": %.6g, \"ns_per_particle_step_per_thread\": %.6g,\n"
                 "  \"memory_bytes_per_particle\": {\"counted\": %.1f, \"rss_growth\": %.1f},\n"
                 "  \"split_seconds\": {\"total\": %.6g, \"contacts\": %.6g, \"neighbour_search\": %.6g, \"walls\": %.6g, "
-                "\"integration\": %.6g, \"waiting\": %.6g, \"analysis\": %.6g},\n  \"rebuilds\": %llu,\n  \"repeats\": [",
+                "\"integration\": %.6g, \"waiting\": %.6g, \"analysis\": %.6g},\n  \"rebuilds\": %llu, \"near_builds\": %llu,\n  \"repeats\": [",
                 r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs, r.lane_pairs[0],
-                r.lane_pairs[1], r.lane_contacts[0], r.lane_contacts[1],
+                r.lane_pairs[1], r.lane_near[0], r.lane_near[1], r.lane_contacts[0], r.lane_contacts[1],
                 static_cast<unsigned long long>(r.options.steps), r.options.repeat, r.options.threads,
                 r.options.energy ? "true" : "false", static_cast<unsigned long long>(r.options.analysis_every),
                 m.particle_steps_per_second, r.ns_per_particle_step_per_thread, r.array_bytes_per_particle,
                 r.rss_bytes_per_particle, m.seconds, m.forces, m.rebuild, m.walls, m.integrate, m.wait, m.analysis,
-                static_cast<unsigned long long>(m.rebuilds));
+                static_cast<unsigned long long>(m.rebuilds), static_cast<unsigned long long>(m.near_builds));
   out << line;
   for (std::size_t k = 0; k < r.repeats.size(); ++k) {
     std::snprintf(line, sizeof line, "%s%.6g", k ? ", " : "", r.repeats[k].particle_steps_per_second);

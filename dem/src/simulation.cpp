@@ -44,6 +44,8 @@ Simulation::Simulation(Particles particles, const ContactParameters& contact,
         fmt(contact.collision_time / bound));
   if (!(s_.skin >= 0.0))
     throw std::invalid_argument("skin = " + fmt(s_.skin) + " m: must be >= 0");
+  if (!(s_.near_skin_share > 0.0 && s_.near_skin_share <= 1.0))
+    throw std::invalid_argument("near_skin_share = " + fmt(s_.near_skin_share) + ": must be in (0, 1]");
   ids_.resize(p_.size());
   for (std::size_t k = 0; k < ids_.size(); ++k) ids_[k] = static_cast<std::uint32_t>(k);
   rebuild();
@@ -174,6 +176,13 @@ void Simulation::set_cost_settings(double skin, int threads) {
   rebuild();
 }
 
+void Simulation::set_near_skin_share(double share) {
+  if (!(share > 0.0 && share <= 1.0))
+    throw std::invalid_argument("near_skin_share = " + fmt(share) + ": must be in (0, 1]");
+  s_.near_skin_share = share;
+  for (auto& lane : lanes_) lane.near_valid = false;
+}
+
 void Simulation::set_fixed_rotation(double omega_x) {
   fixed_omega_ = omega_x;
   fixed_angle_ = 0.0;
@@ -265,6 +274,8 @@ void Simulation::run_steps(std::uint64_t steps) {
   };
   std::array<WaitSlot, kLanes> balance_waits;
   const double limit2 = 0.25 * s_.skin * s_.skin;
+  // 0.45, not 0.5: a margin far above rounding for the pairs left out at near_skin().
+  const double near_limit2 = 0.45 * 0.45 * near_skin() * near_skin();
   prepare_lanes();
   moved_flags_.assign(static_cast<std::size_t>(threads), 0);
   const bool timing = timing_;
@@ -283,8 +294,8 @@ void Simulation::run_steps(std::uint64_t steps) {
       const auto [b, e] = balance ? std::pair<std::size_t, std::size_t>{t == 0 ? 0 : cut, t == 0 ? cut : n_lead}
                                   : share(n_lead, t, nt);
       const double c = std::cos(a), s = std::sin(a);
-      const bool moved = integrate(b, e, finish, start, h, dt, c, s, limit2);
-      return integrate(n_lead + bw, n_lead + ew, finish, start, h, dt, c, s, limit2) || moved;
+      const int moved = integrate(b, e, finish, start, h, dt, c, s, limit2, near_limit2);
+      return integrate(n_lead + bw, n_lead + ew, finish, start, h, dt, c, s, limit2, near_limit2) | moved;
     };
     double angle = angle0;  // every thread accumulates the same angle, step by step
     Clock::time_point ta{}, tb{}, tc{}, td{};
@@ -332,14 +343,15 @@ void Simulation::run_steps(std::uint64_t steps) {
     };
     if (timing && t == 0) ta = Clock::now();
     if (omega != 0.0) angle += omega * dt;
-    moved_flags_[static_cast<std::size_t>(t)] = integrate_own(false, true, angle) ? 1 : 0;
+    moved_flags_[static_cast<std::size_t>(t)] = static_cast<char>(integrate_own(false, true, angle));
     if (timing && t == 0) timers_.integrate += sec(ta, Clock::now());
     for (std::uint64_t step = 0; step < steps; ++step) {
       if (timing && t == 0) tb = Clock::now();
       const double waited_b = waited;
       barrier(true);
-      bool any = false;
-      for (int k = 0; k < nt; ++k) any = any || moved_flags_[static_cast<std::size_t>(k)];
+      int moved_any = 0;
+      for (int k = 0; k < nt; ++k) moved_any |= moved_flags_[static_cast<std::size_t>(k)];
+      const bool any = (moved_any & kMovedSkin) != 0;
       if (any) {  // the same on every thread
         // The rebuild: binning serial, the pair search in one part per thread, the rest serial.
         single_begins();
@@ -384,7 +396,7 @@ void Simulation::run_steps(std::uint64_t steps) {
       if (timing && t == 0) tc = Clock::now();
       const double waited_c = waited;
       try {
-        for (int l = t; l < kLanes; l += nt) run_lane(l, step + 1 == steps);
+        for (int l = t; l < kLanes; l += nt) run_lane(l, step + 1 == steps, (moved_any & kMovedNear) != 0);
       } catch (...) {
 #pragma omp critical(dem_run_failure)
         if (!lane_failure) lane_failure = std::current_exception();
@@ -398,8 +410,8 @@ void Simulation::run_steps(std::uint64_t steps) {
       if (t == 0) finish_lanes();
       const bool last = step + 1 == steps;
       if (!last && omega != 0.0) angle += omega * dt;
-      const bool moved = integrate_own(true, !last, angle);
-      if (!last) moved_flags_[static_cast<std::size_t>(t)] = moved ? 1 : 0;
+      const int moved = integrate_own(true, !last, angle);
+      if (!last) moved_flags_[static_cast<std::size_t>(t)] = static_cast<char>(moved);
       if (timing && t == 0) {
         // Thread 0's own integration, rebuilds and lanes; its waits for the other threads apart.
         timers_.integrate += sec(td, Clock::now());
@@ -470,11 +482,12 @@ bool any_fixed(const Particles& p, std::size_t b, std::size_t e) {
 }
 }  // namespace
 
-bool Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, double fs, double limit2,
-                       bool fixed_here) {
+int Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, double fs, double limit2,
+                      double near_limit2, bool fixed_here) {
   // Every particle drifts except the fixed ones of a rotating wall: those in the pair search are
-  // placed on their circle (the others at the next rebuild); then the displacement since the
-  // last rebuild is checked. Without such particles in [b, e) the loop has no branch (SIMD).
+  // placed on their circle (the others at the next rebuild); then the displacements since the
+  // last rebuild and the last near build are checked. Without such particles in [b, e) the loop
+  // has no branch (SIMD).
   double* __restrict x = p_.x.data();
   double* __restrict y = p_.y.data();
   double* __restrict z = p_.z.data();
@@ -484,7 +497,10 @@ bool Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, doubl
   const double* __restrict x0 = x0_.data();
   const double* __restrict y0 = y0_.data();
   const double* __restrict z0 = z0_.data();
-  int moved = 0;
+  const double* __restrict x1 = x1_.data();
+  const double* __restrict y1 = y1_.data();
+  const double* __restrict z1 = z1_.data();
+  int moved = 0, near = 0;
   if (!(fixed_here && fixed_omega_ != 0.0)) {
 #pragma GCC ivdep
     for (std::size_t i = b; i < e; ++i) {
@@ -493,8 +509,10 @@ bool Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, doubl
       z[i] += dt * vz[i];
       const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
       moved |= dx * dx + dy * dy + dz * dz > limit2;
+      const double ex = x[i] - x1[i], ey = y[i] - y1[i], ez = z[i] - z1[i];
+      near |= ex * ex + ey * ey + ez * ez > near_limit2;
     }
-    return moved != 0;
+    return (moved ? kMovedSkin : 0) | (near ? kMovedNear : 0);
   }
   for (std::size_t i = b; i < e; ++i) {
     if (p_.fixed(i)) {
@@ -506,17 +524,19 @@ bool Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, doubl
     }
     const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
     moved |= dx * dx + dy * dy + dz * dz > limit2;
+    const double ex = x[i] - x1[i], ey = y[i] - y1[i], ez = z[i] - z1[i];
+    near |= ex * ex + ey * ey + ez * ez > near_limit2;
   }
-  return moved != 0;
+  return (moved ? kMovedSkin : 0) | (near ? kMovedNear : 0);
 }
 
-bool Simulation::integrate(std::size_t b, std::size_t e, bool finish, bool start, double h,
-                           double dt, double fc, double fs, double limit2) {
+int Simulation::integrate(std::size_t b, std::size_t e, bool finish, bool start, double h,
+                          double dt, double fc, double fs, double limit2, double near_limit2) {
   // In chunks that stay in L1: [reduce the lanes' forces, half kick] ends a step, [half kick,
   // drift, check] starts the next; per particle in that order, as in separate passes.
   constexpr std::size_t kChunk = 512;
   const Vec3 g = s_.gravity;
-  bool moved = false;
+  int moved = 0;
   for (std::size_t c0 = b; c0 < e; c0 += kChunk) {
     const std::size_t c1 = std::min(e, c0 + kChunk);
     const bool fixed_here = any_fixed(p_, c0, c1);
@@ -527,7 +547,7 @@ bool Simulation::integrate(std::size_t b, std::size_t e, bool finish, bool start
     }
     if (start) {
       kick(p_, c0, c1, h, g);
-      moved = drift(c0, c1, dt, fc, fs, limit2, fixed_here) || moved;
+      moved |= drift(c0, c1, dt, fc, fs, limit2, near_limit2, fixed_here);
     }
   }
   return moved;

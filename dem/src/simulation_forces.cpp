@@ -57,7 +57,12 @@ void Simulation::refresh_pair_constants() {
   lanes_[0].pair_begin = 0;
   lanes_[0].pair_end = lanes_[1].pair_begin = pair_cut;
   lanes_[1].pair_end = pairs_.size();
+  // New near lists before the next forces; until then the near check reads these.
+  x1_ = p_.x;
+  y1_ = p_.y;
+  z1_ = p_.z;
   for (auto& lane : lanes_) {
+    lane.near_valid = false;
     lane.wall_pairs = false;
     for (std::size_t k = lane.pair_begin; k < lane.pair_end && !lane.wall_pairs; ++k)
       lane.wall_pairs = pair_constants_[k].fixed_side != 0;
@@ -98,6 +103,7 @@ std::array<Simulation::LaneLoad, 2> Simulation::lane_loads() const {
   for (std::size_t l = 0; l < lanes_.size() && l < 2; ++l) {
     const Lane& lane = lanes_[l];
     out[l].pairs = lane.pair_end - lane.pair_begin;
+    out[l].near = lane.near.size();
     out[l].contacts = lane.contacts;
     out[l].lo = lane.lo;
     out[l].hi = lane.hi;
@@ -163,7 +169,6 @@ void Simulation::force_lane(Lane& out) {
     a[0] += f.x; a[1] += f.y; a[2] += f.z;
     a[3] += t.x; a[4] += t.y; a[5] += t.z;
   };
-  const std::size_t p0 = out.pair_begin, p1 = out.pair_end;
   const bool wall_pairs = out.wall_pairs;
   // The elastic energy and the largest overlap are read only after the last step of a run():
   // worked out only then (loop-invariant, so the loops are unswitched).
@@ -175,12 +180,16 @@ void Simulation::force_lane(Lane& out) {
   // The buffer is +0 here: the reduction of the previous step zeroed what it read.
   ContactBlock& B = *out.block;
 
-  for (std::size_t b0 = p0; b0 < p1; b0 += ContactBlock::kSize) {
-    const std::size_t b1 = std::min(p1, b0 + ContactBlock::kSize);
+  // Only the near list's pairs: the others neither touch nor hold a history (build_near).
+  const std::uint32_t* __restrict near = out.near.data();
+  const std::size_t n_near = out.near.size();
+  for (std::size_t b0 = 0; b0 < n_near; b0 += ContactBlock::kSize) {
+    const std::size_t b1 = std::min(n_near, b0 + ContactBlock::kSize);
     // A: which pairs touch. A pair that has just opened forgets its history (and its spring
     // energy); the test is one rarely taken branch, so touching and not touching pairs mix freely.
     std::size_t n = 0;
-    for (std::size_t k = b0; k < b1; ++k) {
+    for (std::size_t q = b0; q < b1; ++q) {
+      const std::uint32_t k = near[q];
       const auto [i, j] = pairs[k];
       const Vec3 d{x[i] - x[j], y[i] - y[j], z[i] - z[j]};
       const double reach = rad[i] + rad[j];
@@ -473,8 +482,47 @@ void Simulation::reduce_forces(std::size_t begin, std::size_t end) {
   }
 }
 
-void Simulation::run_lane(int l, bool diagnostics) {
+void Simulation::build_near(int l) {
+  // The lane's pairs that may touch before a particle has moved 0.45 near_skin() from where it
+  // is now: those within near_skin() of touching, and any that holds a history (the force loop
+  // drops it when the pair is apart, with its energy, as it did before near lists). A pair left
+  // out gets closer by at most 0.9 near_skin() before the next build, so it stays apart and adds
+  // nothing: the near lists change no bit.
   Lane& lane = lanes_[static_cast<std::size_t>(l)];
+  const double* __restrict x = p_.x.data();
+  const double* __restrict y = p_.y.data();
+  const double* __restrict z = p_.z.data();
+  const double* __restrict rad = p_.radius.data();
+  const Pair* __restrict pairs = pairs_.data();
+  const double* __restrict H = pair_history_.empty() ? nullptr : &pair_history_[0].x;
+  const double skin = near_skin();
+  lane.near.resize(lane.pair_end - lane.pair_begin);
+  std::uint32_t* __restrict out = lane.near.data();
+  std::size_t m = 0;
+  for (std::size_t k = lane.pair_begin; k < lane.pair_end; ++k) {
+    const auto [i, j] = pairs[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+    const double reach = rad[i] + rad[j] + skin;
+    const double* h = H + 3 * k;
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(h[0]) | std::bit_cast<std::uint64_t>(h[1]) |
+                               std::bit_cast<std::uint64_t>(h[2]);
+    out[m] = static_cast<std::uint32_t>(k);
+    m += (dx * dx + dy * dy + dz * dz < reach * reach) | (bits != 0) ? 1 : 0;
+  }
+  lane.near.resize(m);
+  lane.near_valid = true;
+  // Lane 0 records where everything was: both lanes build at the same step (one decision for all).
+  if (l == 0) {
+    ++near_builds_;
+    x1_ = p_.x;
+    y1_ = p_.y;
+    z1_ = p_.z;
+  }
+}
+
+void Simulation::run_lane(int l, bool diagnostics, bool new_near) {
+  Lane& lane = lanes_[static_cast<std::size_t>(l)];
+  if (new_near || !lane.near_valid) build_near(l);
   lane.diagnostics = diagnostics;
   reset_lane_totals(lane);  // by the lane's own thread: no serial section for it
   const bool plain = KernelConstants(law_.parameters(), 0.0, 0.0).plain();

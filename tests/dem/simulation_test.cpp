@@ -94,6 +94,39 @@ TEST(Simulation, HistoryIsDroppedWhenTheContactOpens) {
   EXPECT_EQ(first.z, second.z);
 }
 
+TEST(Simulation, NearListsKeepAPairThatHoldsAHistoryUntilItsSpringIsDropped) {
+  // A sliding contact pulled apart by 40 µm in one step, past a near skin of 20 µm: the pair
+  // must stay in the near list so that the step it opens drops its spring energy into the
+  // ledger, as without near lists (left out, its ½ k_s |ζ|² would never be counted).
+  std::vector<double> lost;
+  for (const double share : {1.0, 0.02}) {
+    dem::Particles p;
+    p.add({0, 0, 0}, 1e-3, 1308.0);
+    p.add({2e-3 - 1e-5, 0, 0}, 1e-3, 1308.0);
+    p.set_velocity(1, {0.0, 0.1, 0.0});
+    dem::ContactParameters c;
+    dem::SimulationSettings s;
+    s.dt = c.collision_time / 50.0;
+    s.gravity = {};
+    s.skin = 1e-3;
+    s.near_skin_share = share;
+    dem::Simulation sim(std::move(p), c, s);
+    sim.set_energy_tracking(true);
+    sim.run(20);
+    ASSERT_EQ(sim.contact_count(), 1u);
+    ASSERT_EQ(sim.energy_ledger().spring_lost, 0.0);
+    sim.particles().set_velocity(1, {20.0, 0.1, 0.0});
+    const auto builds = sim.near_builds();
+    sim.step();
+    EXPECT_EQ(sim.contact_count(), 0u);
+    EXPECT_EQ(sim.rebuilds(), 1u);  // the pair list is the constructor's: only the near lists changed
+    if (share < 1.0) EXPECT_GT(sim.near_builds(), builds);
+    lost.push_back(sim.energy_ledger().spring_lost);
+  }
+  EXPECT_GT(lost[0], 0.0);
+  EXPECT_EQ(lost[0], lost[1]);
+}
+
 TEST(Simulation, FixedParticlesDoNotMove) {
   dem::Particles p;
   p.add_fixed({0, 0, 0}, 1e-3);

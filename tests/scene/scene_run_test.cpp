@@ -163,6 +163,44 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalForAnySkin) {
   }
 }
 
+TEST(TumblerScene, TrajectoryIsBitIdenticalForAnyNearSkin) {
+  // The force loop reads only each lane's near list (dem/simulation.hpp); a pair left out must
+  // stay apart until the next near build (else the trajectory changes), and a pair that holds a
+  // history must stay in (else its spring energy is dropped at another step: the ledger
+  // changes). A near skin of 2 % of the skin is built many times more often than one equal to
+  // the skin. A near check that trips at 4.5 near skins instead of 0.45 fails the trajectory
+  // on both walls; held histories left out fail the ledger.
+  for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
+    auto c = ci_case(wall);
+    c.skin = 0.8e-3;
+    std::vector<dem::Particles> ends;
+    std::vector<dem::EnergyLedger> ledgers;
+    std::vector<std::uint64_t> builds;
+    for (const double share : {1.0, 0.02}) {
+      for (const int threads : {1, 2}) {
+        c.threads = threads;
+        auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
+        sim.set_near_skin_share(share);
+        sim.set_energy_tracking(true);
+        sim.run(3000);
+        ends.push_back(sim.particles());
+        ledgers.push_back(sim.energy_ledger());
+        builds.push_back(sim.near_builds());
+      }
+    }
+    EXPECT_GT(builds[2], 5 * builds[0]);  // the near lists really differ
+    const char* name = wall == dem::WallKind::smooth ? "smooth" : "rough";
+    EXPECT_GT(ledgers[0].spring_lost, 0.0) << name;
+    for (std::size_t k = 1; k < ends.size(); ++k) {
+      EXPECT_TRUE(same_state(ends[0], ends[k])) << name << " run " << k;
+      EXPECT_EQ(ledgers[0].spring_lost, ledgers[k].spring_lost) << name << " run " << k;
+      EXPECT_EQ(ledgers[0].dashpot, ledgers[k].dashpot) << name << " run " << k;
+      EXPECT_EQ(ledgers[0].friction, ledgers[k].friction) << name << " run " << k;
+      EXPECT_EQ(ledgers[0].wall_work, ledgers[k].wall_work) << name << " run " << k;
+    }
+  }
+}
+
 TEST(TumblerScene, ResortedTrajectoryIsBitIdenticalOnOneAndTwoThreadsAndForAnySkin) {
   // Re-sorts at fixed step counts, by a key of positions and radii only: the schedule and the
   // permutation are the same whatever the skin or thread count.

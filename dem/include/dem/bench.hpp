@@ -48,6 +48,7 @@ struct BenchOptions {
   std::uint64_t analysis_every = 5000;  // steps between on-line analysis samples (0: none)
   double radius = 0.035;         // loose scene only
   double skin = 0.0;             // neighbour skin [m]; 0: the case default 0.1 d_small = 0.2 mm
+  double near_share = 0.0;       // near lists' skin as a share of the skin; 0: the default
   double settle = 0.0;           // loose scene: settle by dem::settle for this long first [s]
   std::string bed_in;            // loose scene: start from this bed (write_bed text), no settle
   std::string bed_out;           // loose scene: write the bed here after the settle
@@ -64,7 +65,7 @@ struct BenchRepeat {
   double seconds = 0, particle_steps_per_second = 0;
   double forces = 0, walls = 0, rebuild = 0, integrate = 0, wait = 0, analysis = 0;  // seconds (thread 0's)
   std::array<double, 2> lanes{};  // seconds in each force lane
-  std::uint64_t rebuilds = 0;
+  std::uint64_t rebuilds = 0, near_builds = 0;
 };
 
 struct BenchResult {
@@ -73,7 +74,7 @@ struct BenchResult {
   std::size_t particles = 0;             // free particles (what particle-steps count)
   std::size_t fixed = 0, active_fixed = 0;
   std::size_t contacts = 0, neighbour_pairs = 0;
-  std::array<std::size_t, 2> lane_pairs{}, lane_contacts{};  // the force lanes' shares, at the end
+  std::array<std::size_t, 2> lane_pairs{}, lane_near{}, lane_contacts{};  // the force lanes' shares, at the end
   std::array<std::size_t, 2> lane_lo{}, lane_hi{};           // the slots each lane's contacts touch
   double max_overlap = 0;
   std::vector<BenchRepeat> repeats;

@@ -70,6 +70,10 @@ struct SimulationSettings {
   double friction = 0.7;            // μ between free particles (analytic walls carry their own)
   double friction_fixed = 0.7;      // μ against fixed particles (the rough wall)
   double skin = 2e-4;               // neighbour-list skin [m]
+  // The force loop reads a near list per lane: the listed pairs within near_skin_share · skin of
+  // touching, rebuilt from the pair list (not the cells) when a particle has moved 0.45 of
+  // that since the last near build. Cost only: a pair left out cannot touch before then.
+  double near_skin_share = 0.1;
   int threads = 1;                  // OpenMP threads; results do not depend on it
   // Re-sort the free particles in space every this many steps (counted by steps(), 0 = never):
   // at fixed steps, so the trajectory still depends on neither skin nor threads. A re-sort
@@ -98,6 +102,7 @@ class Simulation {
   // What changes only the cost, never a bit of the trajectory (tests/scene: any skin, any
   // thread count): a resumed run may take new values. A new skin rebuilds the list now.
   void set_cost_settings(double skin, int threads);
+  void set_near_skin_share(double share);
   const EnergyLedger& energy_ledger() const { return ledger_; }
   void set_timing(bool on) { timing_ = on; }
   const StepTimers& timers() const { return timers_; }
@@ -136,6 +141,7 @@ class Simulation {
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
   std::uint64_t rebuilds() const { return rebuilds_; }
+  std::uint64_t near_builds() const { return near_builds_; }
 
   // Energies at the current step [J]: kinetic (incl. rotation), gravitational (relative to
   // z = 0 along −gravity), elastic (normal ½k_nδ² and tangential ½k_s|ζ|² springs).
@@ -149,7 +155,7 @@ class Simulation {
   // What each force lane holds (the two threads' shares): listed pairs, and the contacts (pairs
   // and walls) of the last step.
   struct LaneLoad {
-    std::size_t pairs = 0, contacts = 0;
+    std::size_t pairs = 0, near = 0, contacts = 0;
     std::size_t lo = 0, hi = 0;  // the particle slots its contacts touch, [lo, hi)
   };
   std::array<LaneLoad, 2> lane_loads() const;
@@ -188,13 +194,16 @@ class Simulation {
   // Drift (fixed particles of a rotating wall placed instead) and the displacement check: true
   // if one moved more than skin/2 since the last rebuild.
   // fixed_here: some particle in [begin, end) may be fixed.
-  bool drift(std::size_t begin, std::size_t end, double dt, double cos_a, double sin_a, double limit2,
-             bool fixed_here);
+  int drift(std::size_t begin, std::size_t end, double dt, double cos_a, double sin_a, double limit2,
+            double near_limit2, bool fixed_here);
   // finish: reduce the lanes' forces and half kick (the end of a step); start: half kick, drift
   // and check (the start of the next). Returns drift()'s answer.
-  bool integrate(std::size_t begin, std::size_t end, bool finish, bool start, double half_dt,
-                 double dt, double cos_a, double sin_a, double limit2);
-  std::vector<char> moved_flags_;  // per thread, this step
+  int integrate(std::size_t begin, std::size_t end, bool finish, bool start, double half_dt,
+                double dt, double cos_a, double sin_a, double limit2, double near_limit2);
+  // Per thread, this step: kMovedSkin (a particle moved skin/2 since the rebuild: rebuild),
+  // kMovedNear (moved 0.45 near skin since the near build: new near lists).
+  static constexpr int kMovedSkin = 1, kMovedNear = 2;
+  std::vector<char> moved_flags_;
   // On two threads, where thread 0's share of the integration ends. It starts at the lanes'
   // split and moves, step by step, towards the point where the two threads wait equally long
   // at the step's first barrier; who integrates a particle changes no bit. Kept from one run() to
@@ -217,6 +226,8 @@ class Simulation {
     bool wall_pairs = false;                         // some of them touch a wall particle
     bool diagnostics = true;                         // this step: elastic energy, largest overlap
     std::vector<std::array<std::size_t, 2>> wall_runs;  // its wall candidates, one run per wall
+    std::vector<std::uint32_t> near;                 // its pairs that may touch (indices, in order)
+    bool near_valid = false;                         // false: build near before the next forces
   };
   std::vector<Lane> lanes_;
   // The lanes' buffers are +0 between steps: the reduction zeroes what it has read, so no lane
@@ -228,7 +239,9 @@ class Simulation {
   void dispatch(Lane& out);
   void prepare_lanes();
   void reduce_forces(std::size_t begin, std::size_t end);
-  void run_lane(int lane, bool diagnostics = true);
+  void run_lane(int lane, bool diagnostics = true, bool new_near = false);
+  void build_near(int lane);
+  double near_skin() const { return s_.near_skin_share * s_.skin; }
   void reset_lane_totals();
   static void reset_lane_totals(Lane& l);
   void finish_lanes();
@@ -254,6 +267,7 @@ class Simulation {
   std::vector<Vec3> pair_history_;
   std::vector<WallCandidate> wall_candidates_;
   std::vector<double> x0_, y0_, z0_;  // positions at the last rebuild
+  std::vector<double> x1_, y1_, z1_;  // positions at the last near build
   std::vector<Pair> scratch_pairs_;
 
   // Rigid rotation of the fixed particles.
@@ -277,7 +291,7 @@ class Simulation {
   StepTimers timers_;
 
   double time_ = 0.0;
-  std::uint64_t steps_ = 0, rebuilds_ = 0;
+  std::uint64_t steps_ = 0, rebuilds_ = 0, near_builds_ = 0;
   double elastic_ = 0.0, max_overlap_ = 0.0;
   std::size_t contacts_ = 0;
 };
