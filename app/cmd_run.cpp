@@ -42,9 +42,15 @@ void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
                 s.energy_residual_max <= s.energy_tolerance ? "closes" : "DOES NOT CLOSE");
   std::printf("segregation index    I = %+.4f +- %.4f over the last %.3g s (fluctuation %.4f)\n",
               s.settled.i_inf, s.settled.i_inf_error, s.settled.window, s.settled.fluctuation);
+  std::printf("I(t) so far         ");
+  for (const auto& [t, i] : s.index_so_far) std::printf(" %.3g s: %+.3f", t, i);
+  std::printf("\n");
   if (s.settled.settled)
     std::printf("pattern              %s (settled: |change| %.4f < 2 x fluctuation)\n", s.pattern.c_str(),
                 std::fabs(s.settled.change));
+  else if (!s.settled.long_enough)
+    std::printf("pattern              still transient: the settled test needs %.0f s of rotation, this run has %.3g s\n",
+                2.0 * dem::kSettledWindow, s.simulated);
   else
     std::printf("pattern              still transient (|change| %.4f >= 2 x fluctuation %.4f): no pattern yet\n",
                 std::fabs(s.settled.change), s.settled.fluctuation);

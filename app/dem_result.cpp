@@ -48,7 +48,7 @@ DemResult read_dem_result(const std::string& run_file, const AgreementSettings& 
     r.radial.clear();
   }
   const double duration = r.t.back();
-  r.settled = dem::settled_test(r.t, r.index, std::min(s.settled_window_s, 0.5 * duration));
+  r.settled = dem::settled_test(r.t, r.index, s.settled_window_s);
   if (!r.settled.settled) r.pattern = "not settled";
   else if (r.settled.i_inf > s.pattern_threshold) r.pattern = "LSL";
   else if (r.settled.i_inf < -s.pattern_threshold) r.pattern = "SLS";

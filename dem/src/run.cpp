@@ -30,8 +30,12 @@ using Clock = std::chrono::steady_clock;
 
 SettledTest settled_test(const std::vector<double>& t, const std::vector<double>& index, double window) {
   SettledTest s;
-  s.window = window;
   if (t.size() < 20) return s;
+  // The time the series covers, counting its first sample's interval (100 s of 0.01 s samples).
+  const double span = t.back() - t.front() + (t[1] - t[0]);
+  s.long_enough = span >= 2.0 * window * (1.0 - 1e-9);
+  window = std::min(window, 0.5 * span);
+  s.window = window;
   const double t_end = t.back();
   std::vector<double> w;
   for (std::size_t k = 0; k < t.size(); ++k)
@@ -50,7 +54,7 @@ SettledTest settled_test(const std::vector<double>& t, const std::vector<double>
                t2 = mean(w.begin() + static_cast<long>(n / 3), w.begin() + static_cast<long>(2 * n / 3)),
                t3 = mean(w.begin() + static_cast<long>(2 * n / 3), w.end());
   s.thirds_spread = std::max({t1, t2, t3}) - std::min({t1, t2, t3});
-  s.settled = std::fabs(s.change) < 2.0 * s.fluctuation && s.thirds_spread < s.fluctuation;
+  s.settled = s.long_enough && std::fabs(s.change) < 2.0 * s.fluctuation && s.thirds_spread < s.fluctuation;
   // Standard error of the mean from five block means (the samples are correlated).
   double bm[5], bmean = 0;
   for (int b = 0; b < 5; ++b) {
@@ -405,7 +409,12 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   if (!c.energy_budget) sum.energy_residual_max = NAN;
   const auto& rs = s.at("radial_segregation");
   sum.radially_segregated = !rs.empty() && rs.back() > kRadialThreshold;
-  sum.settled = settled_test(t, s.at("segregation_index"), std::min(kSettledWindow, 0.5 * c.duration));
+  sum.settled = settled_test(t, s.at("segregation_index"), kSettledWindow);
+  for (std::size_t k = 1, n = t.size(); n > 0 && k <= 8; ++k) {
+    const std::size_t at = k * n / 8 - (k * n / 8 > 0 ? 1 : 0);
+    if (sum.index_so_far.empty() || sum.index_so_far.back()[0] != t[at])
+      sum.index_so_far.push_back({t[at], s.at("segregation_index")[at]});
+  }
   if (!sum.settled.settled) sum.pattern = "transient";
   else if (sum.settled.i_inf > kPatternThreshold) sum.pattern = "LSL";
   else if (sum.settled.i_inf < -kPatternThreshold) sum.pattern = "SLS";

@@ -41,6 +41,7 @@ Simulation build_scene(const Case& c, Particles bed) {
   bed.permute(order);
   if (c.wall == WallKind::rough) {
     RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter);
+    refuse_leaky_wall(c, rough_wall_stats(w));
     std::stable_sort(w.centres.begin(), w.centres.end(), [](const Vec3& a, const Vec3& b) { return a.x < b.x; });
     for (const Vec3& q : w.centres) bed.add_fixed(q, w.particle_radius, {}, kWall);
   }
@@ -96,6 +97,34 @@ void start_rotation(Simulation& sim, const Case& c) {
   }
 }
 
+double smallest_flowing_radius(const Case& c) {
+  return 0.5 * std::min(c.small.diameter * (1 - c.small.polydispersity), c.large.diameter * (1 - c.large.polydispersity));
+}
+
+void refuse_leaky_wall(const Case& c, const RoughWallStats& st) {
+  const double r_min = smallest_flowing_radius(c);
+  if (st.largest_hole_radius < r_min) return;
+  char msg[512];
+  std::snprintf(msg, sizeof msg,
+                "tumbler.wall_particle_d_mm = %.4g: this rough wall's largest hole passes a sphere of radius %.3g mm, "
+                "and the smallest flowing particle has radius %.3g mm (it would leave the tumbler); allowed: a d_w "
+                "whose largest hole is smaller than that particle (holes measure up to about 0.25 d_w: any d_w "
+                "up to %.3g mm)",
+                c.wall_particle_diameter * 1e3, st.largest_hole_radius * 1e3, r_min * 1e3, 4.0 * r_min * 1e3);
+  throw CaseError(msg);
+}
+
+RoughWallStats rough_wall_stats_of(const Case& c, const Simulation& sim) {
+  RoughWall w;
+  w.inner_radius = c.radius;
+  w.particle_radius = 0.5 * c.wall_particle_diameter;
+  w.centre_radius = c.radius + w.particle_radius;
+  const auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.fixed(i)) w.centres.push_back(p.position(i));
+  return rough_wall_stats(w);
+}
+
 std::string describe_scene(const Case& c, const Simulation& sim) {
   std::ostringstream o;
   char line[256];
@@ -117,6 +146,12 @@ std::string describe_scene(const Case& c, const Simulation& sim) {
     std::snprintf(line, sizeof line,
                   "  rough wall: %zu fixed particles d_w = %.4g mm, centres at R + d_w/2 = %.5g m\n", nw,
                   c.wall_particle_diameter * 1e3, c.radius + 0.5 * c.wall_particle_diameter);
+    o << line;
+    const RoughWallStats st = rough_wall_stats_of(c, sim);
+    std::snprintf(line, sizeof line,
+                  "  rough wall: coverage %.3f of the centre sphere, largest hole passes radius %.3g mm < smallest "
+                  "flowing particle's %.3g mm: none can pass\n",
+                  st.coverage, st.largest_hole_radius * 1e3, smallest_flowing_radius(c) * 1e3);
     o << line;
   }
   std::snprintf(line, sizeof line,

@@ -6,6 +6,8 @@
 #include <map>
 
 #include "dem/case.hpp"
+#include "dem/rough_wall.hpp"
+#include "dem/scene.hpp"
 
 namespace {
 
@@ -52,8 +54,9 @@ TEST(ShippedCases, ScenesMatchTheirDescriptions) {
   EXPECT_EQ(ci.contact.collision_time, 5e-4);
   EXPECT_EQ(ci.dt_ratio, 20.0);
 
-  // The paper's scale: R = 7 cm, 15 rpm, the fill sweep 20-60 % for smooth and 2 mm rough walls.
-  for (const char* wall : {"smooth", "rough2"})
+  // The paper's scale: R = 7 cm, 15 rpm, the fill sweep 20-60 % for smooth, 1.5 mm and 2 mm
+  // rough walls (paper Fig. 6).
+  for (const char* wall : {"smooth", "rough1.5", "rough2"})
     for (int f : {20, 30, 40, 50, 60}) {
       const std::string name = std::string("paper/") + wall + "-f" + std::to_string(f) + ".toml";
       ASSERT_TRUE(all.count(name)) << "missing " << name;
@@ -61,9 +64,27 @@ TEST(ShippedCases, ScenesMatchTheirDescriptions) {
       EXPECT_EQ(c.radius, 0.07) << name;
       EXPECT_EQ(c.rpm, 15.0) << name;
       EXPECT_EQ(c.fill, f / 100.0) << name;
-      EXPECT_EQ(c.wall == dem::WallKind::rough, std::string(wall) == "rough2") << name;
+      EXPECT_EQ(c.wall == dem::WallKind::rough, std::string(wall) != "smooth") << name;
+      if (c.wall == dem::WallKind::rough) {
+        EXPECT_EQ(c.wall_particle_diameter, std::string(wall) == "rough2" ? 0.002 : 0.0015) << name;
+      }
     }
-  EXPECT_EQ(all.at("paper/rough1.5-f30.toml").wall_particle_diameter, 0.0015);
+}
+
+TEST(ShippedCases, NoRoughWallHasAHoleItsParticlesCouldPass) {
+  // What build_scene refuses (tumbler.wall_particle_d_mm): checked here for every shipped rough
+  // wall, at its own radius and for its own smallest particle.
+  std::map<std::pair<double, double>, dem::RoughWallStats> seen;  // (R, d_w): one wall each
+  for (const auto& [name, c] : load_all()) {
+    if (c.wall != dem::WallKind::rough) continue;
+    SCOPED_TRACE(name);
+    const auto key = std::make_pair(c.radius, c.wall_particle_diameter);
+    if (!seen.count(key)) seen.emplace(key, dem::rough_wall_stats(dem::make_rough_wall(c.radius, c.wall_particle_diameter)));
+    const auto& st = seen.at(key);
+    EXPECT_LT(st.largest_hole_radius, dem::smallest_flowing_radius(c));
+    EXPECT_NO_THROW(dem::refuse_leaky_wall(c, st));
+  }
+  EXPECT_GE(seen.size(), 3u);
 }
 
 }  // namespace

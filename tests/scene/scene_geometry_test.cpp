@@ -191,6 +191,34 @@ TEST(SettledTest, ConstantWithNoiseIsSettledARampIsNot) {
   EXPECT_FALSE(b.settled);  // I rose by 0.1 over the window, fluctuation 0.01 + 0.1/√12
 }
 
+TEST(SettledTest, ASeriesShorterThanTwoWindowsIsNeverSettled) {
+  // 60 s of a noisy plateau: its last 50 s would pass, but 60 s cannot show that I has stopped
+  // moving (the paper's patterns take hundreds of seconds). The statistics come from the last
+  // half.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<double> t, flat;
+  for (int k = 0; k < 1200; ++k) {
+    t.push_back(0.05 * (k + 1));
+    flat.push_back(-0.2 + noise(rng));
+  }
+  const auto s = dem::settled_test(t, flat, 50.0);
+  EXPECT_FALSE(s.long_enough);
+  EXPECT_FALSE(s.settled);
+  EXPECT_DOUBLE_EQ(s.window, 30.0);
+  EXPECT_NEAR(s.i_inf, -0.2, 3 * s.i_inf_error + 1e-3);
+  t.push_back(t.back() + 0.05);  // one sample short of 2 W is still short; 2 W is enough
+  flat.push_back(-0.2);
+  while (t.back() < 100.0 - 1e-9) {
+    t.push_back(t.back() + 0.05);
+    flat.push_back(-0.2 + noise(rng));
+  }
+  EXPECT_TRUE(dem::settled_test(t, flat, 50.0).long_enough);
+  t.erase(t.begin());
+  flat.erase(flat.begin());
+  EXPECT_FALSE(dem::settled_test(t, flat, 50.0).long_enough);
+}
+
 TEST(SettledTest, ATurningPointIsNotSettled) {
   // I dips to −0.1 mid-window and recovers (the SLS → LSL reversal): the window's ends agree,
   // so only the thirds criterion can refuse it.

@@ -182,7 +182,7 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalForAnyNearSkin) {
         auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
         sim.set_near_skin_share(share);
         sim.set_energy_tracking(true);
-        sim.run(3000);
+        sim.run(static_cast<std::uint64_t>(std::llround(0.075 / c.dt())));  // 3000 steps at the CI tier
         ends.push_back(sim.particles());
         ledgers.push_back(sim.energy_ledger());
         builds.push_back(sim.near_builds());
@@ -253,8 +253,10 @@ TEST(TumblerScene, ResortBalancesTheLanesContacts) {
   for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
     auto c = ci_case(wall);
     auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
-    sim.set_resort_every(4000);
-    sim.run(4001);  // one step after the re-sort at 4000: the contacts it balanced
+    // 0.1 s (4000 steps at the CI tier): the loose bed has landed.
+    const auto every = static_cast<std::uint64_t>(std::llround(0.1 / c.dt()));
+    sim.set_resort_every(every);
+    sim.run(every + 1);  // one step after the re-sort: the contacts it balanced
     const auto lanes = sim.lane_loads();
     const double a = static_cast<double>(lanes[0].contacts), b = static_cast<double>(lanes[1].contacts);
     EXPECT_GT(a + b, 1000.0);

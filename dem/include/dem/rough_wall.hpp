@@ -17,9 +17,9 @@ struct RoughWall {
   std::vector<Vec3> centres;
 };
 
-// Centres on a Fibonacci lattice, N = round(0.8 · 4π R_c² / ((√3/2) d_w²)): the 0.8 makes the
-// mean nearest-neighbour distance d_w (the lattice is less regular than a hexagonal packing,
-// whose area per centre is (√3/2) d_w²), so neighbours touch.
+// Centres on a Fibonacci lattice, N = round(4π R_c² / ((√3/2) d_w²)), the count of a hexagonal
+// packing of touching spheres on that area, then relaxed (pairs closer than d_w pushed apart
+// along the sphere): a jammed layer, mean nearest-neighbour spacing 0.91-0.92 d_w (tests/scene).
 RoughWall make_rough_wall(double inner_radius, double wall_particle_diameter);
 
 struct RoughWallStats {

@@ -8,6 +8,7 @@
 // ends bit for bit where an uninterrupted run ends.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -30,16 +31,17 @@ struct RunOptions {
   bool until_settled = false;  // end the run (complete) as soon as the settled test passes
 };
 
-// Settled test (docs/tumbler-scene.md): over the last window W = min(50 s, duration/2), the run
-// is settled when the change of I (mean of the last 5 % of W minus mean of the first 5 %) is
-// below twice the fluctuation (standard deviation of I over W) and the means of W's three thirds
-// agree to within one fluctuation (so a turning point of I is not taken for a plateau). I_inf is
-// the mean over W, its error the standard error of 5 block means.
+// Settled test (docs/tumbler-scene.md): over the last window W (50 s), the run is settled when
+// the change of I (mean of the last 5 % of W minus mean of the first 5 %) is below twice the
+// fluctuation (standard deviation of I over W) and the means of W's three thirds agree to within
+// one fluctuation (so a turning point of I is not taken for a plateau). I_inf is the mean over
+// W, its error the standard error of 5 block means. A series shorter than 2 W is never settled
+// (long_enough = false); its statistics are those of its last half (window says how long).
 struct SettledTest {
   double window = 0, change = 0, fluctuation = 0, thirds_spread = 0, i_inf = 0, i_inf_error = 0;
-  bool settled = false;
+  bool settled = false, long_enough = false;
 };
-constexpr double kSettledWindow = 50.0;  // W for runs of 100 s and more [s]
+constexpr double kSettledWindow = 50.0;  // W [s]: runs of 100 s and more can be settled
 SettledTest settled_test(const std::vector<double>& t, const std::vector<double>& index,
                          double window_seconds);
 
@@ -58,6 +60,7 @@ struct RunSummary {
   double corotation = 0, bed_corotation = 0, energy_residual_max = 0, energy_tolerance = 0;
   bool slipping = false, slumping = false, radially_segregated = false, completed = false;
   SettledTest settled;
+  std::vector<std::array<double, 2>> index_so_far;  // (t, I) at up to 8 evenly spaced times
   std::string pattern;  // "SLS", "LSL", "none", or "transient" when not settled
 };
 

@@ -20,7 +20,16 @@ SimulationSettings settings_of(const Case& c);
 
 // A simulation of the case around the given free particles; the wall is added (smooth: one
 // SphereWall of radius R; rough: the fixed particles of make_rough_wall) but does not turn yet.
+// A rough wall with a hole the smallest flowing particle could pass through is refused
+// (CaseError naming tumbler.wall_particle_d_mm).
 Simulation build_scene(const Case& c, Particles bed);
+
+// The smallest radius a flowing particle can have (diameter × (1 − polydispersity) / 2).
+double smallest_flowing_radius(const Case& c);
+// Throws CaseError when the wall's largest hole passes a sphere of smallest_flowing_radius.
+void refuse_leaky_wall(const Case& c, const RoughWallStats& st);
+// Coverage and largest hole of the rough wall a simulation holds (its fixed particles).
+RoughWallStats rough_wall_stats_of(const Case& c, const Simulation& sim);
 
 // Settles the bed under gravity: most of settle_time with a ten times softer contact (Δt_c·10,
 // Δt_c/Δt = 20), then Δt_c ramped geometrically down to the case's value over a fifth of it
