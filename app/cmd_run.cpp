@@ -42,6 +42,7 @@ void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
                 s.energy_residual_max <= s.energy_tolerance ? "closes" : "DOES NOT CLOSE");
   std::printf("segregation index    I = %+.4f +- %.4f over the last %.3g s (fluctuation %.4f)\n",
               s.settled.i_inf, s.settled.i_inf_error, s.settled.window, s.settled.fluctuation);
+  if (!s.pictures_error.empty()) std::printf("pictures             NOT DRAWN: %s\n", s.pictures_error.c_str());
   std::printf("I(t) so far         ");
   for (const auto& [t, i] : s.index_so_far) std::printf(" %.3g s: %+.3f", t, i);
   std::printf("\n");
@@ -72,6 +73,8 @@ void add_run_command(CLI::App& root) {
   cmd->add_flag("--until-settled", o->until_settled, "end the run as soon as the settled test passes (checked every 5 s from t = 100 s)");
   cmd->add_flag("--no-pictures", *no_pictures, "skip the PNG pictures");
   cmd->add_flag("--quiet", *quiet, "no progress line");
+  cmd->add_option("--progress-every", o->progress_seconds, "wall seconds between progress lines")
+      ->check(CLI::Range(0.0, 86400.0))->capture_default_str();
   cmd->callback([o, no_pictures, quiet] {
     if (o->output.empty()) o->output = std::filesystem::path(o->case_path).stem().string() + ".h5";
     o->pictures = !*no_pictures;

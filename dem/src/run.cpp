@@ -141,6 +141,15 @@ std::string base_of(const std::string& h5) {
   return (p.parent_path() / p.stem()).string();
 }
 
+// What a run writes beside its run file (pictures, drift tables): an earlier run's are removed
+// by --force, so that none of them can pass for the new run's.
+void remove_side_outputs(const std::string& h5) {
+  const std::string b = base_of(h5);
+  for (const char* suffix : {"_surface.png", "_section.png", "_index.png", "_profiles.png", "_trajectories_top.png",
+                             "_trajectories_side.png", "_drift.csv", "_drift_early.csv", "_drift_late.csv"})
+    fs::remove(b + suffix);
+}
+
 // A drift table as run-file columns (/drift, /drift_early, /drift_late).
 Columns drift_columns(const DriftColumns& d) {
   return {{"x_m", d.x_m}, {"mean_dx_small_m", d.mean_dx_small_m}, {"mean_dx_large_m", d.mean_dx_large_m},
@@ -221,6 +230,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
                      {"stable_dt", sim->law().stable_time_step()}, {"radius", c.radius},
                      {"scene", describe_scene(c, *sim)}};
     file.emplace(RunFile::create(o.output, o.force, attrs));
+    if (o.force) remove_side_outputs(o.output);
     log << "resolved case:\n" << to_toml(c) << describe_scene(c, *sim) << std::flush;
     if (o.bed_in.empty()) {
       log << "settling " << c.settle_time << " s ...\n" << std::flush;
@@ -345,7 +355,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       file->write_snapshot(S.steps(), tk(k), S.resorts() ? S.particles_by_id() : S.particles(),
                            free_particles_only());
     const auto now = Clock::now();
-    if (o.progress && std::chrono::duration<double>(now - last_progress).count() > 2.0) {
+    if (o.progress && std::chrono::duration<double>(now - last_progress).count() >= o.progress_seconds) {
       const double el = std::chrono::duration<double>(now - wall0).count();
       const double rate = static_cast<double>(k - start_step) * static_cast<double>(nfree) / el;
       const double eta = el / static_cast<double>(k - start_step) * static_cast<double>(total - k);
@@ -490,13 +500,21 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   }
   const auto prof = axial_profile(S.particles(), planes);
   if (o.pictures && c.pictures) {
-    const std::string b = base_of(o.output);
-    surface_view_png(b + "_surface.png", S.particles(), c.radius);
-    cross_section_png(b + "_section.png", S.particles(), c.radius);
-    plot_series_png(b + "_index.png", "axial segregation index", "t [s]", "I", t,
-                    {{"I(t)", s.at("segregation_index")}});
-    plot_profiles_png(b + "_profiles.png", prof.x, prof.c_small, prof.c_large);
-    if (sum.trajectories > 0) trajectories_png(b + "_trajectories", trajectories, "averaged trajectories, " + c.name);
+    // The pictures only show what the file holds: a picture that cannot be drawn (gnuplot
+    // missing, a full disk) is reported and the run still completes.
+    try {
+      const std::string b = base_of(o.output);
+      surface_view_png(b + "_surface.png", S.particles(), c.radius);
+      cross_section_png(b + "_section.png", S.particles(), c.radius);
+      plot_series_png(b + "_index.png", "axial segregation index", "t [s]", "I", t,
+                      {{"I(t)", s.at("segregation_index")}});
+      plot_profiles_png(b + "_profiles.png", prof.x, prof.c_small, prof.c_large);
+      if (sum.trajectories > 0) trajectories_png(b + "_trajectories", trajectories, "averaged trajectories, " + c.name);
+    } catch (const std::exception& e) {
+      sum.pictures_error = e.what();
+      file->set_attribute("pictures_error", sum.pictures_error);
+      log << "pictures not drawn (the run file is complete): " << e.what() << "\n";
+    }
   }
   file->finish();
   fs::remove(ckpt);

@@ -18,3 +18,15 @@ add_test(NAME io_run_refuses_bad_case
           -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_refuses_bad_case
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_refuses_bad_case.cmake)
 set_tests_properties(io_run_refuses_bad_case PROPERTIES LABELS fast TIMEOUT 60)
+add_test(NAME io_run_progress_line
+  COMMAND ${CMAKE_COMMAND} -DTUMBLER=$<TARGET_FILE:tumbler>
+          -DCASE=${CMAKE_SOURCE_DIR}/cases/ci-smooth.toml
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_progress_line
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_progress_line.cmake)
+set_tests_properties(io_run_progress_line PROPERTIES LABELS fast TIMEOUT 120)
+add_test(NAME io_run_side_outputs
+  COMMAND ${CMAKE_COMMAND} -DTUMBLER=$<TARGET_FILE:tumbler>
+          -DCASE=${CMAKE_SOURCE_DIR}/cases/ci-smooth.toml
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_side_outputs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_side_outputs.cmake)
+set_tests_properties(io_run_side_outputs PROPERTIES LABELS fast TIMEOUT 120)

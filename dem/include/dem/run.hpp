@@ -26,7 +26,8 @@ struct RunOptions {
   std::string bed_in;          // start from this settled bed instead of filling and settling
   std::string bed_out;         // save the settled bed here
   bool pictures = true;
-  bool progress = true;        // progress line on stderr
+  bool progress = true;        // progress line on stderr: t, I, particle-steps/s, ETA
+  double progress_seconds = 2.0;  // wall time between two progress lines
   double stop_after_wall_seconds = 0;  // > 0: stop (as if killed) after this much wall time
   bool until_settled = false;  // end the run (complete) as soon as the settled test passes
 };
@@ -62,6 +63,7 @@ struct RunSummary {
   SettledTest settled;
   std::vector<std::array<double, 2>> index_so_far;  // (t, I) at up to 8 evenly spaced times
   std::string pattern;  // "SLS", "LSL", "none", or "transient" when not settled
+  std::string pictures_error;  // why the pictures were not drawn; empty when they were
 };
 
 // Runs the case; returns the summary (completed = false if stopped early by

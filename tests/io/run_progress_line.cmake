@@ -1,0 +1,28 @@
+# `tumbler run` shows a progress line during rotation: simulated time of the total, the index so
+# far, particle-steps per second and the ETA (here one line per step chunk: --progress-every 0).
+# Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
+file(READ ${CASE} text)
+string(REGEX REPLACE "duration_s = [0-9.]+" "duration_s = 0.05" text "${text}")
+string(REGEX REPLACE "settle_s = [0-9.]+" "settle_s = 0.05" text "${text}")
+string(REPLACE "pictures = true" "pictures = false" text "${text}")
+file(REMOVE_RECURSE ${WORKDIR})
+file(MAKE_DIRECTORY ${WORKDIR})
+file(WRITE ${WORKDIR}/short.toml "${text}")
+execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/short.toml --out ${WORKDIR}/run.h5 --progress-every 0
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "tumbler run failed:\n${err}")
+endif()
+set(line "t = +[0-9.]+ / 0.05 s +I = [-+][0-9.]+ +[0-9.]+(e[+][0-9]+)? particle-steps/s +ETA [0-9]+m[0-9][0-9]s")
+if(NOT err MATCHES "${line}")
+  message(FATAL_ERROR "no progress line matching '${line}' in:\n${err}")
+endif()
+if(NOT out MATCHES "I\\(t\\) so far +0[.]0[0-9]+ s: [-+]0[.][0-9]+")
+  message(FATAL_ERROR "the summary lacks 'I(t) so far':\n${out}")
+endif()
+if(NOT out MATCHES "still transient: the settled test needs 100 s of rotation, this run has 0.05 s")
+  message(FATAL_ERROR "a 0.05 s run must say it is transient because it is short:\n${out}")
+endif()
+string(REGEX MATCH "${line}" found "${err}")
+message(STATUS "progress line: ${found}")
+file(REMOVE_RECURSE ${WORKDIR})

@@ -1,0 +1,56 @@
+# What `tumbler run` leaves beside its run file. (1) --force removes an earlier run's pictures and
+# drift tables, so none can pass for the new run's. (2) A picture that cannot be drawn (gnuplot
+# not on PATH) is reported, and the run file still completes: the data are all there.
+# Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
+file(READ ${CASE} text)
+string(REGEX REPLACE "duration_s = [0-9.]+" "duration_s = 0.05" text "${text}")
+string(REGEX REPLACE "settle_s = [0-9.]+" "settle_s = 0.05" text "${text}")
+file(REMOVE_RECURSE ${WORKDIR})
+file(MAKE_DIRECTORY ${WORKDIR})
+file(WRITE ${WORKDIR}/short.toml "${text}")
+string(REPLACE "pictures = true" "pictures = false" quiet_text "${text}")
+file(WRITE ${WORKDIR}/no-pictures.toml "${quiet_text}")
+
+# (1) stale side outputs of an earlier run under the same name
+foreach(stale run_index.png run_surface.png run_drift.csv run_drift_early.csv)
+  file(WRITE ${WORKDIR}/${stale} "from an earlier run")
+endforeach()
+file(WRITE ${WORKDIR}/run.h5 "an earlier run file")
+execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/no-pictures.toml --out ${WORKDIR}/run.h5 --quiet
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "tumbler run overwrote run.h5 without --force")
+endif()
+execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/no-pictures.toml --out ${WORKDIR}/run.h5 --quiet --force
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "tumbler run --force failed:\n${err}")
+endif()
+foreach(stale run_index.png run_surface.png)
+  if(EXISTS ${WORKDIR}/${stale})
+    message(FATAL_ERROR "--force left the earlier run's ${stale} beside the new run")
+  endif()
+endforeach()
+foreach(f run_drift.csv run_drift_early.csv)
+  if(EXISTS ${WORKDIR}/${f})
+    file(READ ${WORKDIR}/${f} content)
+    if(content STREQUAL "from an earlier run")
+      message(FATAL_ERROR "--force left the earlier run's ${f} beside the new run")
+    endif()
+  endif()
+endforeach()
+
+# (2) no gnuplot on PATH
+execute_process(COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent
+  ${TUMBLER} run ${WORKDIR}/short.toml --out ${WORKDIR}/nognuplot.h5 --quiet
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "a run without gnuplot failed:\n${out}\n${err}")
+endif()
+if(NOT EXISTS ${WORKDIR}/nognuplot.h5 OR EXISTS ${WORKDIR}/nognuplot.h5.partial)
+  message(FATAL_ERROR "a run without gnuplot did not complete its run file")
+endif()
+if(NOT out MATCHES "pictures +NOT DRAWN: cannot draw .*gnuplot could not be started")
+  message(FATAL_ERROR "the summary does not say why the pictures are missing:\n${out}")
+endif()
+file(REMOVE_RECURSE ${WORKDIR})
