@@ -40,6 +40,7 @@ void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
     std::printf("energy budget        max |dE - W + D| / W = %.3g (tolerance 5 dt/tc = %.3g) %s\n",
                 s.energy_residual_max, s.energy_tolerance,
                 s.energy_residual_max <= s.energy_tolerance ? "closes" : "DOES NOT CLOSE");
+  std::printf("largest overlap      %.3g of r_i + r_j at the samples\n", s.max_overlap);
   std::printf("segregation index    I = %+.4f +- %.4f over the last %.3g s (fluctuation %.4f)\n",
               s.settled.i_inf, s.settled.i_inf_error, s.settled.window, s.settled.fluctuation);
   if (!s.pictures_error.empty()) std::printf("pictures             NOT DRAWN: %s\n", s.pictures_error.c_str());

@@ -129,6 +129,14 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const RunS
   fs::rename(tmp, path);
 }
 
+// Free particles farther from the centre than `outer` (R, or R + d_w for a rough wall).
+std::size_t count_outside(const Particles& p, double outer) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed(i) && norm(p.position(i)) > outer) ++n;
+  return n;
+}
+
 bool state_is_finite(const Particles& p) {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] + p.wx[i] + p.wy[i] + p.wz[i]))
@@ -212,7 +220,18 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     // Snapshots and profiles carry the rotation time tk(k) = k dt (k steps since rotation began),
     // not the simulation clock (which includes settling): trim by the same time.
     const double t_rotation = static_cast<double>(sim->steps() - st.rotation_step0) * c.dt();
+    // Which build continued the run, from when: a run resumed on another binary is still one run
+    // only if that binary computes the same bits (docs/results.md keeps such switches).
+    std::string resumed;
+    try {
+      resumed = read_attribute_string(o.output + ".partial", "resumed_by") + "\n";
+    } catch (const std::exception&) {
+    }
     file.emplace(RunFile::reopen(o.output, t_rotation));
+    const auto& bi = build_info();
+    file->set_attribute("resumed_by", resumed + bi.git_revision + " (" + bi.compiler_flags + ") at t = " +
+                                          std::to_string(t_rotation) + " s of rotation" +
+                                          (o.until_settled ? ", --until-settled" : ""));
     log << "resuming " << o.output << " at t = " << t_rotation << " s of rotation (step " << sim->steps() << ")\n";
   } else {
     Particles bed;
@@ -275,9 +294,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   auto sample = [&](std::uint64_t k) {
     const Particles& p = S.particles();
     const FreeSurface fs_ = fit_free_surface(p, c.radius);
-    std::size_t outside = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (!p.fixed(i) && norm(p.position(i)) > outer) ++outside;
+    const std::size_t outside = count_outside(p, outer);
     const EnergyLedger& L = S.energy_ledger();
     const double W = L.wall_work - st.ledger0.wall_work, D = L.dissipation() - st.ledger0.dissipation();
     const double dE = S.mechanical_energy() - st.energy0;
@@ -301,6 +318,17 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     return outside;
   };
 
+  // The monitors that stop a run; also run before every checkpoint, so that a checkpoint never
+  // holds a state they would refuse.
+  const auto check_state = [&] {
+    const double t_now = static_cast<double>(S.steps() - st.rotation_step0) * c.dt();
+    if (!state_is_finite(S.particles()))
+      throw std::runtime_error("non-finite particle state at t = " + std::to_string(t_now) +
+                               " s of rotation; the last good checkpoint is " + ckpt);
+    if (const std::size_t out = count_outside(S.particles(), outer); out > 0)
+      throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler at t = " +
+                               std::to_string(t_now) + " s; the last good checkpoint is " + ckpt);
+  };
   const auto wall0 = Clock::now();
   auto last_ckpt = wall0, last_progress = wall0;
   const std::uint64_t start_step = S.steps() - st.rotation_step0;
@@ -329,12 +357,8 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       resorts_seen = S.resorts();
     }
     if (k % k_series == 0 || k == total) {
-      if (!state_is_finite(S.particles()))
-        throw std::runtime_error("non-finite particle state at t = " + std::to_string(tk(k)) +
-                                 " s of rotation; the last good checkpoint is " + ckpt);
-      if (const std::size_t out = sample(k); out > 0)
-        throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler at t = " +
-                                 std::to_string(tk(k)) + " s; the last good checkpoint is " + ckpt);
+      check_state();
+      sample(k);
     }
     if (k % k_drift == 0) {
       tracker.observe(tk(k), S.particles(), c.omega());
@@ -365,6 +389,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       last_progress = now;
     }
     if (std::chrono::duration<double>(now - last_ckpt).count() > c.checkpoint_wall_seconds) {
+      check_state();
       file->write_series(st.series);
       file->flush();
       write_checkpoint(ckpt, S, st, tracker, traj);
@@ -416,6 +441,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     }
   sum.slumping = n_flow > 0 && low > n_flow / 10;
   for (double r : s.at("energy_residual")) sum.energy_residual_max = std::max(sum.energy_residual_max, std::fabs(r));
+  for (double v : s.at("max_overlap")) sum.max_overlap = std::max(sum.max_overlap, v);
   if (!c.energy_budget) sum.energy_residual_max = NAN;
   const auto& rs = s.at("radial_segregation");
   sum.radially_segregated = !rs.empty() && rs.back() > kRadialThreshold;
@@ -432,6 +458,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
 
   file->write_series(st.series);
   if (stopped_early) {
+    check_state();
     file->flush();
     write_checkpoint(ckpt, S, st, tracker, traj);
     // The drift windows so far, as CSV: a closed window's table (the early one, once its last

@@ -33,6 +33,10 @@ grep -q "differs from the case this run was started with" "$work/other.log" || {
 
 "$tumbler" run "$resume_case" --out "$work/b.h5" --resume --quiet --no-pictures > "$work/b2.log"
 h5dump -a /complete "$work/b.h5" | grep -q "(0): 1" || { echo "FAIL: resumed file not complete"; exit 1; }
+# The resumed file says which build continued it, and from when.
+h5dump -a /resumed_by "$work/b.h5" | grep -q "at t = .* s of rotation" ||
+  { echo "FAIL: the resumed file does not record the build that resumed it"; exit 1; }
+h5dump -a /resumed_by "$work/a.h5" > /dev/null 2>&1 && { echo "FAIL: an uninterrupted run claims a resume"; exit 1; }
 if [ "$resume_case" != "$case" ]; then
   grep -q "resuming with skin" "$work/b2.log" || { echo "FAIL: the resumed run did not take the new skin"; cat "$work/b2.log"; exit 1; }
 fi

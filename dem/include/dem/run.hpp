@@ -59,6 +59,7 @@ struct RunSummary {
   double simulated = 0, particle_steps_per_second = 0;
   double achieved_fill = 0, angle_of_repose = 0, flowing_layer = 0, surface_speed = 0;
   double corotation = 0, bed_corotation = 0, energy_residual_max = 0, energy_tolerance = 0;
+  double max_overlap = 0;  // largest δ/(r_i + r_j) at the samples (series max_overlap)
   bool slipping = false, slumping = false, radially_segregated = false, completed = false;
   SettledTest settled;
   std::vector<std::array<double, 2>> index_so_far;  // (t, I) at up to 8 evenly spaced times
