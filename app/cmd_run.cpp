@@ -33,7 +33,10 @@ void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
               static_cast<unsigned long long>(s.early_passes), static_cast<unsigned long long>(s.late_passes));
   std::printf("averaged trajectories %llu starts within 1 mm of 4 points 3 mm below the surface, 2-6 s (/trajectories)\n",
               static_cast<unsigned long long>(s.trajectories));
-  std::printf("radial segregation   %s\n", s.radially_segregated ? "yes (large particles at the surface)" : "not yet");
+  if (s.radially_segregated)
+    std::printf("radial segregation   yes (small particles in the core: core_segregation > %.2g)\n", dem::kRadialThreshold);
+  else
+    std::printf("radial segregation   not yet (core_segregation <= %.2g)\n", dem::kRadialThreshold);
   if (std::isnan(s.energy_residual_max))
     std::printf("energy budget        not tracked (output.energy_budget = false)\n");
   else

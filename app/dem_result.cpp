@@ -43,7 +43,7 @@ DemResult read_dem_result(const std::string& run_file, const AgreementSettings& 
   if (r.t.size() != r.index.size() || r.t.empty())
     throw std::runtime_error(run_file + ": /series/time and /series/segregation_index differ in length or are empty");
   try {
-    r.radial = dem::read_series(run_file, "radial_segregation");
+    r.radial = dem::read_series(run_file, "core_segregation");
   } catch (const std::exception&) {
     r.radial.clear();
   }

@@ -16,7 +16,7 @@ struct DemResult {
   std::string run_file;
   dem::Case c;
   double fill_achieved = 0;
-  std::vector<double> t, index, radial;  // radial: /series/radial_segregation (empty if absent)
+  std::vector<double> t, index, radial;  // radial: /series/core_segregation (empty if absent)
   dem::SettledTest settled;
   std::string pattern;          // "SLS", "LSL", "none", or "not settled"
   double trend_per_100s = 0;    // least-squares slope of I over the settled window [1/(100 s)]

@@ -180,6 +180,30 @@ double radial_segregation(const Particles& p, const FreeSurface& s, double layer
   return (top_l / top) / (all_l / all);
 }
 
+double core_segregation(const Particles& p) {
+  double v_all = 0, y_c = 0, z_c = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!flowing(p, i)) continue;
+    const double v = volume(p, i);
+    v_all += v;
+    y_c += v * p.y[i];
+    z_c += v * p.z[i];
+  }
+  if (v_all == 0) return NAN;
+  y_c /= v_all;
+  z_c /= v_all;
+  double d[2] = {0, 0}, w[2] = {0, 0};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!flowing(p, i)) continue;
+    const int k = p.species[i] == kLarge ? 1 : 0;
+    const double v = volume(p, i);
+    d[k] += v * std::hypot(p.y[i] - y_c, p.z[i] - z_c);
+    w[k] += v;
+  }
+  if (w[0] == 0 || w[1] == 0) return NAN;
+  return (d[1] / w[1] - d[0] / w[0]) / ((d[0] + d[1]) / (w[0] + w[1]));
+}
+
 namespace {
 double corotation(const Particles& p, const FreeSurface& s, double R, double layer, double omega,
                   bool near_wall_only) {

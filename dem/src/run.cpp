@@ -305,6 +305,10 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     s["flowing_layer_m"].push_back(flowing_layer_thickness(p, fs_, 0.5 * dl));
     s["surface_speed_m_s"].push_back(surface_velocity(p, fs_, dl));
     s["radial_segregation"].push_back(radial_segregation(p, fs_, 0.5 * c.small.diameter));
+    // New in 2026-12: a run resumed from an older checkpoint has no earlier values (NaN).
+    auto& core = s["core_segregation"];
+    core.resize(s["time"].size() - 1, NAN);
+    core.push_back(core_segregation(p));
     s["wall_corotation"].push_back(wall_corotation(p, fs_, c.radius, dl, c.omega()));
     s["bed_corotation"].push_back(bed_corotation(p, fs_, c.radius, dl, c.omega()));
     s["max_overlap"].push_back(S.max_overlap());
@@ -443,7 +447,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   for (double r : s.at("energy_residual")) sum.energy_residual_max = std::max(sum.energy_residual_max, std::fabs(r));
   for (double v : s.at("max_overlap")) sum.max_overlap = std::max(sum.max_overlap, v);
   if (!c.energy_budget) sum.energy_residual_max = NAN;
-  const auto& rs = s.at("radial_segregation");
+  const auto& rs = s.at("core_segregation");
   sum.radially_segregated = !rs.empty() && rs.back() > kRadialThreshold;
   sum.settled = settled_test(t, s.at("segregation_index"), kSettledWindow);
   for (std::size_t k = 1, n = t.size(); n > 0 && k <= 8; ++k) {

@@ -176,6 +176,38 @@ TEST(Corotation, SlipFlagReadsTheOuterLayerNotTheBed) {
   }
 }
 
+TEST(CoreSegregation, ACoreOfSmallParticlesReadsTheAnalyticValue) {
+  // Equal spheres on a fine lattice filling a cylinder of radius a along x (a bed seen in
+  // cross-section), labelled small inside r < a/√2 (half the area) and large outside. Mean
+  // distances from the axis: small (2/3)(a/√2), large (2/3) a (1 − 2^(-3/2)) / (1/2), all (2/3) a,
+  // so the measure is 0.5858. Large inside: its negative. Labels at random: 0.
+  const double a = 0.02, d = 0.4e-3;
+  std::mt19937_64 rng(4);
+  std::bernoulli_distribution coin(0.5);
+  dem::Particles core, inverted, mixed;
+  for (double y = -a; y <= a; y += d)
+    for (double z = -a; z <= a; z += d)
+      for (double x = -0.01; x <= 0.01; x += 4 * d) {
+        const double r = std::hypot(y, z);
+        if (r > a) continue;
+        const bool inner = r < a / std::sqrt(2.0);
+        core.add({x, y, z}, 0.1e-3, 1308.0, inner ? dem::kSmall : dem::kLarge);
+        inverted.add({x, y, z}, 0.1e-3, 1308.0, inner ? dem::kLarge : dem::kSmall);
+        mixed.add({x, y, z}, 0.1e-3, 1308.0, coin(rng) ? dem::kLarge : dem::kSmall);
+      }
+  const double small_mean = 2.0 / 3.0 * a / std::sqrt(2.0);
+  const double large_mean = 2.0 / 3.0 * a * (1.0 - std::pow(2.0, -1.5)) / 0.5;
+  const double expected = (large_mean - small_mean) / (2.0 / 3.0 * a);
+  EXPECT_NEAR(expected, 0.5858, 1e-4);
+  EXPECT_NEAR(dem::core_segregation(core), expected, 0.01);
+  EXPECT_NEAR(dem::core_segregation(inverted), -expected, 0.01);
+  EXPECT_NEAR(dem::core_segregation(mixed), 0.0, 0.01);
+  // Shifting the bed leaves it unchanged (distances are from the bed's own centroid).
+  dem::Particles moved = core;
+  for (std::size_t i = 0; i < moved.size(); ++i) moved.set_position(i, moved.position(i) + Vec3{0.0, 0.01, -0.03});
+  EXPECT_NEAR(dem::core_segregation(moved), dem::core_segregation(core), 1e-9);
+}
+
 TEST(SettledTest, ConstantWithNoiseIsSettledARampIsNot) {
   std::mt19937_64 rng(1);
   std::normal_distribution<double> noise(0.0, 0.01);

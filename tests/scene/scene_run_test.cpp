@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "dem/analysis.hpp"
@@ -102,6 +103,11 @@ TEST(TumblerScene, EnergyBudgetClosesAtFirstOrderInTheTimeStep) {
 TEST(TumblerScene, ShortRunFlowsContinuouslyAndSegregatesRadially) {
   const auto c = ci_case(dem::WallKind::rough);
   auto sim = settled(c);
+  // The settled bed is still mixed: the measure reads below its threshold there. (The older
+  // surface share reads 1.57 on this bed, above its threshold of 1.3: biased by size.)
+  const double mixed = dem::core_segregation(sim.particles());
+  EXPECT_LT(std::fabs(mixed), 0.5 * dem::kRadialThreshold);
+  std::printf("radial segregation (core) of the settled, mixed bed: %.3f\n", mixed);
   dem::start_rotation(sim, c);
   const auto steps = static_cast<long>(4.0 / c.dt());
   double radial = 0, speed_min = INFINITY, speed_sum = 0, layer_sum = 0;
@@ -116,7 +122,7 @@ TEST(TumblerScene, ShortRunFlowsContinuouslyAndSegregatesRadially) {
     layer_sum += dem::flowing_layer_thickness(sim.particles(), s, 0.5 * c.large.diameter);
     ++n_flow;
     if (static_cast<double>(k) * c.dt() >= 3.0) {
-      radial += dem::radial_segregation(sim.particles(), s, 0.5 * c.small.diameter);
+      radial += dem::core_segregation(sim.particles());
       ++n_late;
     }
   }
@@ -125,8 +131,9 @@ TEST(TumblerScene, ShortRunFlowsContinuouslyAndSegregatesRadially) {
   EXPECT_GT(speed_min, 0.2 * speed_sum / n_flow);
   EXPECT_GT(layer_sum / n_flow, c.small.diameter);
   EXPECT_LT(layer_sum / n_flow, 0.5 * c.radius);
-  // Radial segregation: large particles over-represented at the surface over the last second.
+  // Radial segregation: the small particles form the core over the last second.
   EXPECT_GT(radial / n_late, dem::kRadialThreshold);
+  std::printf("radial segregation (core) over 3-4 s of rotation: %.3f\n", radial / n_late);
 }
 
 TEST(TumblerScene, TrajectoryIsBitIdenticalOnOneAndTwoThreads) {

@@ -121,7 +121,9 @@ TEST(Trajectories, UpstreamStartPointLiesUpTheChord) {
     EXPECT_NEAR(top.x, x, 1e-15);
     EXPECT_NEAR(norm(top - mid), std::fabs(u) * half, 1e-15) << u;
     EXPECT_EQ(top.z > mid.z, u > 0) << "upstream is the upper end, u = " << u;
-    if (std::fabs(u) == 1.0) EXPECT_NEAR(norm(top), R, 1e-15) << "the chord ends on the sphere";
+    if (std::fabs(u) == 1.0) {
+      EXPECT_NEAR(norm(top), R, 1e-15) << "the chord ends on the sphere";
+    }
   }
   // The tumbler settings: the midpoints, and with upstream also halfway up at the same x.
   const auto plain = dem::TrajectorySettings::for_tumbler(R, 15, 0.005);

@@ -43,10 +43,20 @@ double flowing_layer_thickness(const Particles& p, const FreeSurface& s, double 
 // Mean downhill speed of the top layer (depth < one large diameter) near the centre.
 double surface_velocity(const Particles& p, const FreeSurface& s, double layer);
 
-// Radial segregation: the large particles' volume share among the particles whose top reaches
-// within `layer` of the free surface (those seen at the surface), over their share in the whole
-// bed. About 1 when mixed; > 1 when large particles ride the surface.
+// The large particles' volume share among the particles whose top reaches within `layer` of the
+// free surface (those seen at the surface), over their share in the whole bed. Not a measure of
+// radial segregation: it is biased by size (a large particle's top reaches the layer from deeper
+// than a small one's), and a settled, mixed bed reads 1.5-1.6 (tests/scene). Kept as the series
+// radial_segregation that runs recorded before 2026-12-17.
 double radial_segregation(const Particles& p, const FreeSurface& s, double layer);
+
+// Radial segregation in the cross-section (the measure the runs decide by): small particles
+// gather in the core of the circulation, large ones around it, at the surface and the
+// periphery. The two species' volume-weighted mean distances from the bed's centroid axis (the
+// line through the centroid along x, distances in the y–z plane), their difference over the
+// mean of all: 0 for a mixed bed (slightly below, since a large centre keeps farther from the
+// boundaries), > 0 when the small particles form the core.
+double core_segregation(const Particles& p);
 
 // Mean angular velocity about x of the particles within `layer` of the wall (radius R) and more
 // than 2·layer below the free surface (the bed in solid-body rotation), over ω: 1 for no slip,

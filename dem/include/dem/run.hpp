@@ -49,7 +49,10 @@ SettledTest settled_test(const std::vector<double>& t, const std::vector<double>
 // |I| below this is no pattern (docs/tumbler-scene.md); the sign of I decides SLS/LSL.
 constexpr double kPatternThreshold = 0.05;
 // Radial segregation measure above this: large particles have gathered at the surface.
-constexpr double kRadialThreshold = 1.3;
+// core_segregation above this: the small particles have gathered in the core. Chosen on the CI
+// scene (tests/scene): a settled, mixed bed reads -0.02, the rotating bed 0.2-0.33 after 2 s.
+// (Until 2026-12-17 the decision read the biased surface share, threshold 1.3.)
+constexpr double kRadialThreshold = 0.1;
 
 struct RunSummary {
   std::size_t small = 0, large = 0, wall = 0;
