@@ -12,21 +12,15 @@ set_tests_properties(io_geometry_json PROPERTIES
 tumbler_gtest(io_shipped_cases_test SOURCES shipped_cases_test.cpp LIBS dem LABEL fast TIMEOUT 60)
 target_compile_definitions(io_shipped_cases_test PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 tumbler_gtest(io_crash_test SOURCES crash_test.cpp LIBS dem LABEL fast TIMEOUT 60)
-add_test(NAME io_run_refuses_bad_case
-  COMMAND ${CMAKE_COMMAND} -DTUMBLER=$<TARGET_FILE:tumbler>
-          -DCASE=${CMAKE_SOURCE_DIR}/cases/ci-smooth.toml
-          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_refuses_bad_case
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_refuses_bad_case.cmake)
-set_tests_properties(io_run_refuses_bad_case PROPERTIES LABELS fast TIMEOUT 60)
-add_test(NAME io_run_progress_line
-  COMMAND ${CMAKE_COMMAND} -DTUMBLER=$<TARGET_FILE:tumbler>
-          -DCASE=${CMAKE_SOURCE_DIR}/cases/ci-smooth.toml
-          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_progress_line
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_progress_line.cmake)
-set_tests_properties(io_run_progress_line PROPERTIES LABELS fast TIMEOUT 120)
-add_test(NAME io_run_side_outputs
-  COMMAND ${CMAKE_COMMAND} -DTUMBLER=$<TARGET_FILE:tumbler>
-          -DCASE=${CMAKE_SOURCE_DIR}/cases/ci-smooth.toml
-          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_side_outputs
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_side_outputs.cmake)
-set_tests_properties(io_run_side_outputs PROPERTIES LABELS fast TIMEOUT 120)
+# End-to-end checks of `tumbler run` on edited copies of the CI case, as CMake scripts.
+function(tumbler_run_script_test name script)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DTUMBLER=$<TARGET_FILE:tumbler>
+            -DCASE=${CMAKE_SOURCE_DIR}/cases/ci-smooth.toml
+            -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+  set_tests_properties(${name} PROPERTIES LABELS fast TIMEOUT 120)
+endfunction()
+tumbler_run_script_test(io_run_refuses_bad_case run_refuses_bad_case.cmake)
+tumbler_run_script_test(io_run_progress_line run_progress_line.cmake)
+tumbler_run_script_test(io_run_side_outputs run_side_outputs.cmake)
