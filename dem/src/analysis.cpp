@@ -180,6 +180,18 @@ double radial_segregation(const Particles& p, const FreeSurface& s, double layer
   return (top_l / top) / (all_l / all);
 }
 
+bool flow_slumps(const std::vector<double>& u) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (double v : u)
+    if (std::isfinite(v)) sum += v, ++n;
+  if (n == 0) return false;
+  const double mean = sum / static_cast<double>(n);
+  std::size_t low = 0;
+  for (double v : u) low += std::isfinite(v) && v < 0.2 * mean ? 1 : 0;
+  return low > n / 10;
+}
+
 double core_segregation(const Particles& p) {
   double v_all = 0, y_c = 0, z_c = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -434,16 +434,13 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   sum.surface_speed = mean_after("surface_speed_m_s");
   sum.corotation = mean_after("wall_corotation");
   sum.bed_corotation = mean_after("bed_corotation");
-  // Slip: the layer at the wall turns at less than half the wall's rate (bed_slips). Slumping: the
-  // surface speed drops below a fifth of its mean in more than a tenth of the samples.
+  // Slip: the layer at the wall turns at less than half the wall's rate (bed_slips). Slumping:
+  // flow_slumps on the surface speed after the first quarter turn.
   sum.slipping = bed_slips(sum.corotation);
-  int low = 0, n_flow = 0;
+  std::vector<double> u_flow;
   for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= t_flow) {
-      ++n_flow;
-      low += s.at("surface_speed_m_s")[k] < 0.2 * sum.surface_speed ? 1 : 0;
-    }
-  sum.slumping = n_flow > 0 && low > n_flow / 10;
+    if (t[k] >= t_flow) u_flow.push_back(s.at("surface_speed_m_s")[k]);
+  sum.slumping = flow_slumps(u_flow);
   for (double r : s.at("energy_residual")) sum.energy_residual_max = std::max(sum.energy_residual_max, std::fabs(r));
   for (double v : s.at("max_overlap")) sum.max_overlap = std::max(sum.max_overlap, v);
   if (!c.energy_budget) sum.energy_residual_max = NAN;

@@ -176,6 +176,27 @@ TEST(Corotation, SlipFlagReadsTheOuterLayerNotTheBed) {
   }
 }
 
+TEST(FlowSlumps, ContinuousFlowDoesNotSlumpAvalanchesDo) {
+  // Continuous flow with noise; avalanches (the surface at rest between them) in 20 % of the
+  // samples; exactly 10 % of them at rest (not more than a tenth: not slumping); no surface.
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<double> steady, avalanches, tenth, none(50, NAN);
+  for (int k = 0; k < 1000; ++k) {
+    steady.push_back(0.1 + noise(rng));
+    avalanches.push_back(k % 5 == 0 ? 0.005 : 0.1);
+    tenth.push_back(k % 10 == 0 ? 0.0 : 0.1);
+  }
+  EXPECT_FALSE(dem::flow_slumps(steady));
+  EXPECT_TRUE(dem::flow_slumps(avalanches));
+  EXPECT_FALSE(dem::flow_slumps(tenth));
+  tenth[1] = 0.0;  // one more at rest
+  EXPECT_TRUE(dem::flow_slumps(tenth));
+  EXPECT_FALSE(dem::flow_slumps(none));
+  steady[3] = NAN;  // a sample without a surface is neither
+  EXPECT_FALSE(dem::flow_slumps(steady));
+}
+
 TEST(CoreSegregation, ACoreOfSmallParticlesReadsTheAnalyticValue) {
   // Equal spheres on a fine lattice filling a cylinder of radius a along x (a bed seen in
   // cross-section), labelled small inside r < a/√2 (half the area) and large outside. Mean

@@ -75,4 +75,9 @@ double bed_corotation(const Particles& p, const FreeSurface& s, double R, double
 inline constexpr double kSlipThreshold = 0.5;
 inline bool bed_slips(double wall_corotation) { return wall_corotation < kSlipThreshold; }
 
+// Slumping (avalanches instead of continuous flow): the surface speed drops below a fifth of its
+// mean in more than a tenth of the samples (NaN samples, where no surface was found, count as
+// neither).
+bool flow_slumps(const std::vector<double>& surface_speed);
+
 }  // namespace dem
