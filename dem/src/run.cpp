@@ -237,20 +237,24 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     Particles bed;
     if (!o.bed_in.empty()) {
       bed = read_bed_file(o.bed_in, c.density);
+      check_bed(bed, c, "--bed " + o.bed_in);
     } else {
       bed = fill_loose_bed(c, c.seed);
     }
     sim.emplace(build_scene(c, std::move(bed)));
+    const std::string scene_text = describe_scene(c, *sim);  // measures a rough wall: once
     const auto& bi = build_info();
     Attributes attrs{{"case_toml", to_toml(c)}, {"case_file", o.case_path},
                      {"git_revision", bi.git_revision}, {"build_type", bi.build_type},
                      {"compiler", bi.compiler}, {"compiler_flags", bi.compiler_flags},
                      {"dt", c.dt()}, {"gamma_n", sim->law().gamma()},
                      {"stable_dt", sim->law().stable_time_step()}, {"radius", c.radius},
-                     {"scene", describe_scene(c, *sim)}};
+                     {"scene", scene_text},
+                     {"bed", o.bed_in.empty() ? std::string("filled and settled by the run")
+                                              : "read from " + o.bed_in + " (not settled again)"}};
     file.emplace(RunFile::create(o.output, o.force, attrs));
     if (o.force) remove_side_outputs(o.output);
-    log << "resolved case:\n" << to_toml(c) << describe_scene(c, *sim) << std::flush;
+    log << "resolved case:\n" << to_toml(c) << scene_text << std::flush;
     if (o.bed_in.empty()) {
       log << "settling " << c.settle_time << " s ...\n" << std::flush;
       const auto t0 = Clock::now();

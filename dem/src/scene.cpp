@@ -216,6 +216,35 @@ Particles read_bed(std::istream& in, const std::string& source, double density) 
   return p;
 }
 
+void check_bed(const Particles& bed, const Case& c, const std::string& source) {
+  // Inside the tumbler, and of the case's species and sizes (a bed from another case would run
+  // as a different scene under this one's name).
+  char msg[512];
+  for (std::size_t i = 0; i < bed.size(); ++i) {
+    const Species& sp = bed.species[i] == kLarge ? c.large : c.small;
+    const double lo = 0.5 * sp.diameter * (1 - sp.polydispersity), hi = 0.5 * sp.diameter * (1 + sp.polydispersity);
+    const double r = bed.radius[i], reach = norm(bed.position(i)) + r;
+    if (r < lo * (1 - 1e-9) || r > hi * (1 + 1e-9)) {
+      std::snprintf(msg, sizeof msg,
+                    "%s: particle %zu (%s) has radius %.4g mm; this case's %s particles have radii in "
+                    "[%.4g, %.4g] mm (the bed belongs to another case)",
+                    source.c_str(), i, bed.species[i] == kLarge ? "large" : "small", r * 1e3,
+                    bed.species[i] == kLarge ? "large" : "small", lo * 1e3, hi * 1e3);
+      throw CaseError(msg);
+    }
+    // A settled bed presses into its wall: half a radius into a smooth one, or into the hollows
+    // of a rough one (up to d_w), is still this tumbler; farther is another.
+    const double allowed = c.radius + (c.wall == WallKind::rough ? c.wall_particle_diameter : 0.5 * r);
+    if (reach > allowed) {
+      std::snprintf(msg, sizeof msg,
+                    "%s: particle %zu reaches %.5g m from the centre, outside tumbler.radius_m = %.5g "
+                    "(the bed belongs to another case)",
+                    source.c_str(), i, reach, c.radius);
+      throw CaseError(msg);
+    }
+  }
+}
+
 Particles read_bed_file(const std::string& path, double density) {
   std::ifstream f(path);
   if (!f) throw std::runtime_error("--bed: cannot read " + path);

@@ -51,6 +51,9 @@ Particles read_bed(std::istream& in, const std::string& source, double density);
 // The same as files, for --bed and --bed-out / --save-bed: a file that cannot be opened is an
 // error naming it; a written file is complete or absent (temporary name, then renamed).
 Particles read_bed_file(const std::string& path, double density);
+// Refuses (CaseError naming the source) a bed with a particle outside the case's tumbler or of a
+// size its species cannot have.
+void check_bed(const Particles& bed, const Case& c, const std::string& source);
 void write_bed_file(const std::string& path, const Particles& p);
 
 }  // namespace dem

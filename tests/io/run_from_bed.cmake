@@ -1,0 +1,50 @@
+# A settled bed saved by one run starts another (`tumbler run --save-bed`, then `--bed`): the
+# second run (with another seed) does not fill or settle again, reads the same free surface (the
+# same achieved fill, to the digit) and records where its bed came from. A bed that does not fit the case (another
+# tumbler radius) is refused naming --bed, and nothing is left behind.
+# Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
+file(READ ${CASE} text)
+string(REGEX REPLACE "duration_s = [0-9.]+" "duration_s = 0.05" text "${text}")
+string(REGEX REPLACE "settle_s = [0-9.]+" "settle_s = 0.1" text "${text}")
+string(REPLACE "pictures = true" "pictures = false" text "${text}")
+file(REMOVE_RECURSE ${WORKDIR})
+file(MAKE_DIRECTORY ${WORKDIR}/small)
+file(WRITE ${WORKDIR}/short.toml "${text}")
+# Another seed: a run that ignored --bed would fill and settle a different bed.
+string(REPLACE "seed = 1" "seed = 2" reseeded "${text}")
+file(WRITE ${WORKDIR}/reseeded.toml "${reseeded}")
+string(REPLACE "radius_m = 0.02 " "radius_m = 0.017 " small "${text}")
+file(WRITE ${WORKDIR}/small.toml "${small}")
+execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/short.toml --out ${WORKDIR}/a.h5 --quiet --save-bed ${WORKDIR}/bed.txt
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out_a ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORKDIR}/bed.txt)
+  message(FATAL_ERROR "the first run did not save its bed:\n${err}")
+endif()
+execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/reseeded.toml --out ${WORKDIR}/b.h5 --quiet --bed ${WORKDIR}/bed.txt
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out_b ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the run from the saved bed failed:\n${err}")
+endif()
+string(REGEX MATCH "achieved fill +[0-9.]+" fill_a "${out_a}")
+string(REGEX MATCH "achieved fill +[0-9.]+" fill_b "${out_b}")
+if(NOT fill_a OR NOT fill_a STREQUAL fill_b)
+  message(FATAL_ERROR "the bed's free surface differs: '${fill_a}' against '${fill_b}'")
+endif()
+execute_process(COMMAND h5dump -a /bed ${WORKDIR}/b.h5 OUTPUT_VARIABLE bed_attr)
+if(NOT bed_attr MATCHES "read from .*bed.txt")
+  message(FATAL_ERROR "the run does not record its bed:\n${bed_attr}")
+endif()
+execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/small.toml --out ${WORKDIR}/small/c.h5 --quiet --bed ${WORKDIR}/bed.txt
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "a bed from a 2 cm tumbler was accepted by a 1.7 cm one")
+endif()
+if(NOT err MATCHES "--bed .*bed.txt: particle [0-9]+ reaches .* outside tumbler.radius_m = 0.017")
+  message(FATAL_ERROR "the refusal does not name the bed and the radius:\n${err}")
+endif()
+file(GLOB left ${WORKDIR}/small/*)
+if(left)
+  message(FATAL_ERROR "a refused bed left files behind: ${left}")
+endif()
+message(STATUS "${fill_a} from the run and from its saved bed; refused: ${err}")
+file(REMOVE_RECURSE ${WORKDIR})
