@@ -24,7 +24,10 @@ target_compile_options(tumbler_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # the FP exception flags; both let the pair kernel's selects run in SIMD lanes). With these the
 # trajectories are bit-identical whatever TUMBLER_ARCH is (docs/performance.md).
 set(TUMBLER_ARCH "x86-64-v3" CACHE STRING "-march for our targets (empty: the compiler's default)")
-target_compile_options(tumbler_warnings INTERFACE -ffp-contract=off -fno-math-errno -fno-trapping-math
+# TUMBLER_FMA (off): let GCC fuse a·b + c, for measuring what that costs in bits and gains in speed.
+option(TUMBLER_FMA "contract a*b+c into FMA (other bits than the default build)" OFF)
+set(TUMBLER_CONTRACT "$<IF:$<BOOL:${TUMBLER_FMA}>,-ffp-contract=fast,-ffp-contract=off>")
+target_compile_options(tumbler_warnings INTERFACE ${TUMBLER_CONTRACT} -fno-math-errno -fno-trapping-math
   $<$<BOOL:${TUMBLER_ARCH}>:-march=${TUMBLER_ARCH}>)
 if(TUMBLER_SANITIZE)
   target_compile_options(tumbler_warnings INTERFACE -fsanitize=address,undefined

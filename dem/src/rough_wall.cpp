@@ -42,9 +42,18 @@ class Grid {
     const std::size_t i = nearest_index(q, skip);
     return i == SIZE_MAX ? INFINITY : norm(pts_[i] - q);
   }
-  Vec3 nearest_point(const Vec3& q) const {
-    const std::size_t i = nearest_index(q);
-    return i == SIZE_MAX ? Vec3{} : pts_[i];
+  // Indices of the points within r of q (r at most 2 cells).
+  void within(const Vec3& q, double r, std::vector<std::size_t>& out) const {
+    out.clear();
+    const long cx = c(q.x), cy = c(q.y), cz = c(q.z);
+    for (long a = -2; a <= 2; ++a)
+      for (long b = -2; b <= 2; ++b)
+        for (long d = -2; d <= 2; ++d) {
+          const auto it = cells_.find(sparse_cell_key(cx + a, cy + b, cz + d));
+          if (it == cells_.end()) continue;
+          for (auto i : it->second)
+            if (norm(pts_[i] - q) <= r) out.push_back(i);
+        }
   }
 
  private:
@@ -127,30 +136,38 @@ RoughWallStats rough_wall_stats(const RoughWall& w, std::size_t samples, unsigne
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss;
   auto on_sphere = [&](Vec3 v) { return v * (w.centre_radius / norm(v)); };
-  std::vector<std::pair<double, Vec3>> open;
   std::size_t covered = 0;
-  for (std::size_t k = 0; k < samples; ++k) {
-    const Vec3 q = on_sphere({gauss(rng), gauss(rng), gauss(rng)});
-    const double d = grid.nearest(q);
-    covered += d <= w.particle_radius ? 1 : 0;
-    open.emplace_back(d, q);
-  }
+  for (std::size_t k = 0; k < samples; ++k)
+    covered += grid.nearest(on_sphere({gauss(rng), gauss(rng), gauss(rng)})) <= w.particle_radius ? 1 : 0;
   st.coverage = static_cast<double>(covered) / static_cast<double>(samples);
-  // Climb from the 64 most open samples: step away from the nearest centre along the sphere.
-  std::partial_sort(open.begin(), open.begin() + std::min<std::size_t>(64, open.size()), open.end(),
-                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  // The largest hole, exactly: the point of the centre sphere farthest from every centre is a
+  // vertex of their Voronoi diagram, i.e. the circumcentre of three centres whose circle holds no
+  // other centre. Try every triple of centres within 2 d_w of each other (a hole wider than that
+  // would show as coverage far below a packing's).
   double best = 0.0;
-  for (std::size_t k = 0; k < std::min<std::size_t>(64, open.size()); ++k) {
-    Vec3 q = open[k].second;
-    double d = open[k].first, step = 0.05 * dw;
-    for (int it = 0; it < 400 && step > 1e-6 * dw; ++it) {
-      const Vec3 away = q - grid.nearest_point(q);
-      const Vec3 trial = on_sphere(q + away * (step / norm(away)));
-      const double dt = grid.nearest(trial);
-      if (dt > d) { q = trial; d = dt; }
-      else step *= 0.5;
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < w.centres.size(); ++i) {
+    const Vec3& a = w.centres[i];
+    grid.within(a, 2.0 * dw, near);
+    for (std::size_t u = 0; u < near.size(); ++u) {
+      if (near[u] <= i) continue;
+      for (std::size_t v = u + 1; v < near.size(); ++v) {
+        if (near[v] <= i) continue;
+        const Vec3& b = w.centres[near[u]];
+        const Vec3& c = w.centres[near[v]];
+        Vec3 n = cross(b - a, c - a);
+        const double len = norm(n);
+        if (!(len > 0.0)) continue;
+        n = n / len;
+        if (dot(n, a) < 0.0) n = -n;  // the circumcentre on the same side as the three
+        // The point of the sphere on the line through the circumcircle's centre, normal to it.
+        const Vec3 q = n * w.centre_radius;
+        const double r = norm(q - a);
+        if (r > 2.0 * dw) continue;
+        if (grid.nearest(q) < r * (1.0 - 1e-9)) continue;  // another centre is closer: not a vertex
+        best = std::max(best, r);
+      }
     }
-    best = std::max(best, d);
   }
   st.largest_hole_radius = best - w.particle_radius;
   return st;

@@ -149,13 +149,17 @@ std::string base_of(const std::string& h5) {
   return (p.parent_path() / p.stem()).string();
 }
 
-// What a run writes beside its run file (pictures, drift tables): an earlier run's are removed
-// by --force, so that none of them can pass for the new run's.
-void remove_side_outputs(const std::string& h5) {
+// What a run writes beside its run file: pictures and drift tables (the whole run's and each
+// window's). An earlier run's are never overwritten without --force, and --force removes them,
+// so that none can pass for the new run's.
+std::vector<std::string> side_outputs(const std::string& h5, double rpm) {
   const std::string b = base_of(h5);
+  std::vector<std::string> out;
   for (const char* suffix : {"_surface.png", "_section.png", "_index.png", "_profiles.png", "_trajectories_top.png",
-                             "_trajectories_side.png", "_drift.csv", "_drift_early.csv", "_drift_late.csv"})
-    fs::remove(b + suffix);
+                             "_trajectories_side.png", "_drift.csv"})
+    out.push_back(b + suffix);
+  for (const auto& w : standard_windows(rpm)) out.push_back(b + "_" + w.name + ".csv");
+  return out;
 }
 
 // A drift table as run-file columns (/drift, /drift_early, /drift_late).
@@ -252,8 +256,12 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
                      {"scene", scene_text},
                      {"bed", o.bed_in.empty() ? std::string("filled and settled by the run")
                                               : "read from " + o.bed_in + " (not settled again)"}};
+    for (const std::string& f : side_outputs(o.output, c.rpm))
+      if (!o.force && fs::exists(f))
+        throw RunFileError(f + " exists (an earlier run's); refusing to overwrite it (use --force to replace it)");
     file.emplace(RunFile::create(o.output, o.force, attrs));
-    if (o.force) remove_side_outputs(o.output);
+    if (o.force)
+      for (const std::string& f : side_outputs(o.output, c.rpm)) fs::remove(f);
     log << "resolved case:\n" << to_toml(c) << scene_text << std::flush;
     if (o.bed_in.empty()) {
       log << "settling " << c.settle_time << " s ...\n" << std::flush;
@@ -280,6 +288,12 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
                           PassCriterion::for_tumbler(c.omega(), c.radius));
     add_windows(tracker);
     traj = TrajectoryAverager(sim->particles().size(), traj_settings);
+    // The monitors of the rotation (check_state below), once before the first checkpoint.
+    const double outer0 = c.radius + (c.wall == WallKind::rough ? c.wall_particle_diameter : 0.0);
+    if (!state_is_finite(sim->particles()))
+      throw std::runtime_error("non-finite particle state after settling; nothing to resume from");
+    if (const std::size_t out = count_outside(sim->particles(), outer0); out > 0)
+      throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler after settling; nothing to resume from");
     write_checkpoint(ckpt, *sim, st, tracker, traj);
   }
 
@@ -377,7 +391,10 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
         settled_test(st.series.at("time"), st.series.at("segregation_index"), kSettledWindow).settled) {
       log << "settled test passed at t = " << tk(k) << " s: run ends here (--until-settled)\n";
       total = k;
-      if (k % k_series != 0) sample(k);  // the last step is always sampled
+      if (k % k_series != 0) {  // the last step is always sampled
+        check_state();
+        sample(k);
+      }
     }
     if (k % k_profile == 0) {
       const auto prof = axial_profile(S.particles(), planes);

@@ -102,15 +102,18 @@ double smallest_flowing_radius(const Case& c) {
 }
 
 void refuse_leaky_wall(const Case& c, const RoughWallStats& st) {
+  // With a margin for overlaps: the largest our runs record is 1.75 % of r_i + r_j, so a particle
+  // pressed into a hole by its three neighbours passes one about 7 % narrower than itself.
   const double r_min = smallest_flowing_radius(c);
-  if (st.largest_hole_radius < r_min) return;
+  if (st.largest_hole_radius < kHoleMargin * r_min) return;
   char msg[512];
   std::snprintf(msg, sizeof msg,
                 "tumbler.wall_particle_d_mm = %.4g: this rough wall's largest hole passes a sphere of radius %.3g mm, "
                 "and the smallest flowing particle has radius %.3g mm (it would leave the tumbler); allowed: a d_w "
-                "whose largest hole is smaller than that particle (holes measure up to about 0.25 d_w: any d_w "
-                "up to %.3g mm)",
-                c.wall_particle_diameter * 1e3, st.largest_hole_radius * 1e3, r_min * 1e3, 4.0 * r_min * 1e3);
+                "whose largest hole is below %.2g of that radius (holes measure about 0.21 d_w: d_w up to about "
+                "%.3g mm)",
+                c.wall_particle_diameter * 1e3, st.largest_hole_radius * 1e3, r_min * 1e3, kHoleMargin,
+                kHoleMargin * r_min / 0.21 * 1e3);
   throw CaseError(msg);
 }
 

@@ -564,7 +564,9 @@ void Simulation::compute_forces() {
   const auto t_forces = timing_ ? Clock::now() : Clock::time_point{};
   const std::size_t n = p_.size();
   prepare_lanes();
-  for (int l = 0; l < kLanes; ++l) run_lane(l);
+  // Callers may have moved particles since the last step (tests place them by hand): new near
+  // lists, so that the forces see every pair the pair list holds.
+  for (int l = 0; l < kLanes; ++l) run_lane(l, true, true);
   reduce_forces(0, n);
   finish_lanes();
   if (timing_) split_force_time(seconds_since(t_forces));

@@ -1,5 +1,5 @@
 # What `tumbler run` leaves beside its run file. (1) --force removes an earlier run's pictures and
-# drift tables, so none can pass for the new run's. (2) A picture that cannot be drawn (gnuplot
+# drift tables, so none can pass for the new run's; without --force they are never overwritten. (2) A picture that cannot be drawn (gnuplot
 # not on PATH) is reported, and the run file still completes: the data are all there.
 # Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
 file(READ ${CASE} text)
@@ -39,6 +39,17 @@ foreach(f run_drift.csv run_drift_early.csv)
     endif()
   endif()
 endforeach()
+
+# (1b) without --force, an earlier run's picture is not overwritten: the run is refused at once
+file(WRITE ${WORKDIR}/fresh_index.png "from an earlier run")
+execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/no-pictures.toml --out ${WORKDIR}/fresh.h5 --quiet
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "fresh_index.png exists .an earlier run's.; refusing to overwrite it")
+  message(FATAL_ERROR "a run beside an earlier run's picture was not refused:\n${err}")
+endif()
+if(EXISTS ${WORKDIR}/fresh.h5.partial OR EXISTS ${WORKDIR}/fresh.h5)
+  message(FATAL_ERROR "the refused run left a run file")
+endif()
 
 # (2) no gnuplot on PATH
 execute_process(COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent

@@ -81,7 +81,7 @@ TEST(ShippedCases, NoRoughWallHasAHoleItsParticlesCouldPass) {
     const auto key = std::make_pair(c.radius, c.wall_particle_diameter);
     if (!seen.count(key)) seen.emplace(key, dem::rough_wall_stats(dem::make_rough_wall(c.radius, c.wall_particle_diameter)));
     const auto& st = seen.at(key);
-    EXPECT_LT(st.largest_hole_radius, dem::smallest_flowing_radius(c));
+    EXPECT_LT(st.largest_hole_radius, dem::kHoleMargin * dem::smallest_flowing_radius(c));
     EXPECT_NO_THROW(dem::refuse_leaky_wall(c, st));
   }
   EXPECT_GE(seen.size(), 3u);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <tuple>
@@ -34,7 +35,43 @@ TEST(RoughWall, IsACloselyPackedMonolayerWithNoHoleAFlowingParticleFitsThrough) 
     EXPECT_LT(st.largest_hole_radius, 0.25 * dw);
     // The smallest flowing particle (2 mm − 5 %) cannot pass: its radius exceeds every hole.
     EXPECT_LT(st.largest_hole_radius, 0.95e-3) << "d_w = " << dw;
+    std::printf("d_w = %.1f mm: %zu particles, spacing %.3f / %.3f / %.3f d_w, coverage %.3f, largest hole %.3f d_w\n",
+                dw * 1e3, st.count, st.nearest_mean / dw, st.nearest_min / dw, st.nearest_max / dw, st.coverage,
+                st.largest_hole_radius / dw);
   }
+}
+
+TEST(RoughWall, LargestHoleOfAnIcosahedronIsItsFaceCentre) {
+  // Twelve touching spheres on the vertices of an icosahedron: the largest hole is at the centre
+  // of a face (the point of the sphere above the face's centroid), whose distance to the face's
+  // three vertices less d_w/2 is the hole's radius.
+  const double phi = (1 + std::sqrt(5.0)) / 2, rc = 0.01;
+  dem::RoughWall w;
+  for (double a : {-1.0, 1.0})
+    for (double b : {-phi, phi}) {
+      w.centres.push_back(Vec3{0, a, b});
+      w.centres.push_back(Vec3{a, b, 0});
+      w.centres.push_back(Vec3{b, 0, a});
+    }
+  for (Vec3& c : w.centres) c = c * (rc / norm(c));
+  const Vec3 v0 = w.centres[0];  // (0, −1, −φ)
+  std::vector<Vec3> adjacent;  // the vertices one edge away
+  double edge = INFINITY;
+  for (const Vec3& c : w.centres)
+    if (norm(c - v0) > 0) edge = std::min(edge, norm(c - v0));
+  for (const Vec3& c : w.centres)
+    if (std::fabs(norm(c - v0) - edge) < 1e-12) adjacent.push_back(c);
+  ASSERT_EQ(adjacent.size(), 5u);
+  Vec3 face_mate;  // a vertex adjacent to both v0 and adjacent[0]
+  for (const Vec3& c : adjacent)
+    if (std::fabs(norm(c - adjacent[0]) - edge) < 1e-12) face_mate = c;
+  const Vec3 centroid = (v0 + adjacent[0] + face_mate) / 3.0;
+  const Vec3 q = centroid * (rc / norm(centroid));
+  w.particle_radius = 0.5 * edge;
+  w.centre_radius = rc;
+  w.inner_radius = rc - w.particle_radius;
+  const double expected = norm(q - v0) - w.particle_radius;
+  EXPECT_NEAR(dem::rough_wall_stats(w, 1000).largest_hole_radius, expected, 1e-12 * rc);
 }
 
 namespace {
@@ -223,6 +260,13 @@ TEST(CoreSegregation, ACoreOfSmallParticlesReadsTheAnalyticValue) {
   EXPECT_NEAR(dem::core_segregation(core), expected, 0.01);
   EXPECT_NEAR(dem::core_segregation(inverted), -expected, 0.01);
   EXPECT_NEAR(dem::core_segregation(mixed), 0.0, 0.01);
+  // Large spheres twice the small ones' radius (8× the volume, overlaps do not matter here):
+  // the same species means, but the mean of all is volume-weighted, (m_s + 8 m_l)/9 with equal
+  // numbers of the two on equal areas, so the measure is (m_l − m_s) / that = 0.4771.
+  dem::Particles sized;
+  for (std::size_t i = 0; i < core.size(); ++i)
+    sized.add(core.position(i), core.species[i] == dem::kLarge ? 0.2e-3 : 0.1e-3, 1308.0, core.species[i]);
+  EXPECT_NEAR(dem::core_segregation(sized), (large_mean - small_mean) / ((small_mean + 8 * large_mean) / 9), 0.01);
   // Shifting the bed leaves it unchanged (distances are from the bed's own centroid).
   dem::Particles moved = core;
   for (std::size_t i = 0; i < moved.size(); ++i) moved.set_position(i, moved.position(i) + Vec3{0.0, 0.01, -0.03});

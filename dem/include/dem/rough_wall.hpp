@@ -30,8 +30,9 @@ struct RoughWallStats {
   // (distance to the nearest centre) − d_w/2. A flowing particle smaller than this could escape.
   double largest_hole_radius = 0.0;
 };
-// Sampled estimate (samples random points, then climbs to the local maxima of the nearest-
-// centre distance from the most open ones); deterministic for a given seed.
+// Coverage from `samples` random points (deterministic for a given seed); the largest hole
+// exactly, from the circumcentres of the triples of centres whose circles hold no other centre
+// (the vertices of their Voronoi diagram on the centre sphere).
 RoughWallStats rough_wall_stats(const RoughWall& w, std::size_t samples = 200000,
                                 unsigned seed = 1);
 

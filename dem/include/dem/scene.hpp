@@ -26,7 +26,9 @@ Simulation build_scene(const Case& c, Particles bed);
 
 // The smallest radius a flowing particle can have (diameter × (1 − polydispersity) / 2).
 double smallest_flowing_radius(const Case& c);
-// Throws CaseError when the wall's largest hole passes a sphere of smallest_flowing_radius.
+// Throws CaseError when the wall's largest hole passes a sphere of kHoleMargin times the
+// smallest_flowing_radius (the margin covers the overlaps of soft contacts).
+inline constexpr double kHoleMargin = 0.9;
 void refuse_leaky_wall(const Case& c, const RoughWallStats& st);
 // Coverage and largest hole of the rough wall a simulation holds (its fixed particles).
 RoughWallStats rough_wall_stats_of(const Case& c, const Simulation& sim);
