@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace dem {
 
@@ -31,6 +33,10 @@ void CellList::bin(const Particles& p, double skin, const std::vector<std::uint8
   for (std::size_t i = 0; i < n; ++i) {
     if (!in(i)) continue;
     for (int d = 0; d < 3; ++d) {
+      // A non-finite position has no cell (it would index far out of the grid): a clear error
+      // instead, which the run's monitors would otherwise have reported at their next sample.
+      if (!std::isfinite((*pos[d])[i]))
+        throw std::runtime_error("neighbour search: particle " + std::to_string(i) + " has a non-finite position");
       lo[d] = std::min(lo[d], (*pos[d])[i]);
       hi[d] = std::max(hi[d], (*pos[d])[i]);
     }

@@ -295,6 +295,14 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     if (const std::size_t out = count_outside(sim->particles(), outer0); out > 0)
       throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler after settling; nothing to resume from");
     write_checkpoint(ckpt, *sim, st, tracker, traj);
+    if (o.sabotage != RunOptions::Sabotage::none) {
+      Particles& p = sim->particles();
+      std::size_t i = 0;
+      while (p.fixed(i)) ++i;
+      const Vec3 out = p.position(i) * (1.0 / norm(p.position(i)));
+      p.set_velocity(i, o.sabotage == RunOptions::Sabotage::kick_outward ? out * 1000.0 : Vec3{NAN, 0.0, 0.0});
+      log << "verification: particle " << i << " sabotaged after the first checkpoint\n";
+    }
   }
 
   // --- rotation ---------------------------------------------------------------------------
@@ -369,7 +377,12 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   std::uint64_t resorts_seen = S.resorts();
   for (std::uint64_t k = start_step; k < total;) {
     const std::uint64_t next = next_due(k);
-    S.run(next - k);
+    try {
+      S.run(next - k);
+    } catch (const std::runtime_error& e) {  // e.g. a non-finite position met by the neighbour search
+      throw std::runtime_error(std::string(e.what()) + " at t = " + std::to_string(tk(k)) +
+                               " s of rotation or later; the last good checkpoint is " + ckpt);
+    }
     k = next;
     if (S.resorts() != resorts_seen) {
       const auto order = S.permutation_since(ids_seen);

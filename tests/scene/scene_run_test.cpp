@@ -5,13 +5,18 @@
 // about 1600 particles flows continuously and segregates radially.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <unistd.h>
+#include <fstream>
+#include <filesystem>
 #include <cstdio>
 #include <sstream>
 
 #include "dem/analysis.hpp"
 #include "dem/filling.hpp"
 #include "dem/run.hpp"
+#include "dem/run_file.hpp"
 #include "dem/scene.hpp"
 
 namespace {
@@ -134,6 +139,50 @@ TEST(TumblerScene, ShortRunFlowsContinuouslyAndSegregatesRadially) {
   // Radial segregation: the small particles form the core over the last second.
   EXPECT_GT(radial / n_late, dem::kRadialThreshold);
   std::printf("radial segregation (core) over 3-4 s of rotation: %.3f\n", radial / n_late);
+}
+
+TEST(TumblerScene, AMonitorStopsTheRunWithADiagnosticAndKeepsTheLastGoodCheckpoint) {
+  // Right after the first checkpoint (at the start of rotation) one particle gets a NaN
+  // velocity, or 1000 m/s outward: the monitors must stop the run, name what they saw and the
+  // last good checkpoint, and leave the run file marked unfinished; --resume from that
+  // checkpoint (without the sabotage) then runs to the end.
+  auto c = ci_case(dem::WallKind::smooth);
+  c.settle_time = 0.1;
+  c.duration = 0.2;
+  c.pictures = false;
+  const auto dir = std::filesystem::temp_directory_path() / ("tumbler-monitor-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string case_path = (dir / "case.toml").string();
+  std::ofstream(case_path) << dem::to_toml(c);
+  using Sabotage = dem::RunOptions::Sabotage;
+  for (const auto& [sabotage, says] : {std::pair{Sabotage::non_finite_velocity, "non-finite"},
+                                       std::pair{Sabotage::kick_outward, "outside the tumbler"}}) {
+    dem::RunOptions o;
+    o.case_path = case_path;
+    o.output = (dir / "run.h5").string();
+    o.progress = false;
+    o.pictures = false;
+    o.force = true;
+    o.sabotage = sabotage;
+    std::ostringstream log;
+    try {
+      dem::run_case(o, log);
+      ADD_FAILURE() << "the sabotaged run ended normally (" << says << ")";
+    } catch (const std::runtime_error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(says), std::string::npos) << msg;
+      EXPECT_NE(msg.find("the last good checkpoint is " + o.output + ".ckpt"), std::string::npos) << msg;
+    }
+    EXPECT_TRUE(std::filesystem::exists(o.output + ".ckpt"));
+    EXPECT_TRUE(std::filesystem::exists(o.output + ".partial"));
+    EXPECT_FALSE(std::filesystem::exists(o.output));
+    o.sabotage = Sabotage::none;
+    o.force = false;
+    o.resume = true;
+    EXPECT_NO_THROW(dem::run_case(o, log)) << log.str();
+    EXPECT_TRUE(std::filesystem::exists(o.output));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TumblerScene, TrajectoryIsBitIdenticalOnOneAndTwoThreads) {

@@ -30,6 +30,10 @@ struct RunOptions {
   double progress_seconds = 2.0;  // wall time between two progress lines
   double stop_after_wall_seconds = 0;  // > 0: stop (as if killed) after this much wall time
   bool until_settled = false;  // end the run (complete) as soon as the settled test passes
+  // Verification only (tests of the monitors): right after the first checkpoint, one particle's
+  // velocity is made NaN, or 1000 m/s outward. Never part of a case.
+  enum class Sabotage { none, non_finite_velocity, kick_outward };
+  Sabotage sabotage = Sabotage::none;
 };
 
 // Settled test (docs/tumbler-scene.md): over the last window W (50 s), the run is settled when
