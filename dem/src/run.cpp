@@ -256,9 +256,11 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
                      {"scene", scene_text},
                      {"bed", o.bed_in.empty() ? std::string("filled and settled by the run")
                                               : "read from " + o.bed_in + " (not settled again)"}};
-    for (const std::string& f : side_outputs(o.output, c.rpm))
-      if (!o.force && fs::exists(f))
-        throw RunFileError(f + " exists (an earlier run's); refusing to overwrite it (use --force to replace it)");
+    // (An existing run file or .partial gets RunFile::create's own advice, --resume among it.)
+    if (!o.force && !fs::exists(o.output) && !fs::exists(o.output + ".partial"))
+      for (const std::string& f : side_outputs(o.output, c.rpm))
+        if (fs::exists(f))
+          throw RunFileError(f + " exists (an earlier run's); refusing to overwrite it (use --force to replace it)");
     file.emplace(RunFile::create(o.output, o.force, attrs));
     if (o.force)
       for (const std::string& f : side_outputs(o.output, c.rpm)) fs::remove(f);
