@@ -35,9 +35,11 @@ def main():
         end = st["end_tau_s"][k]
         before = [i for i, t in enumerate(tau) if t <= end] if end == end else []
         excursion = max((pole * dx[i] for i in before), default=float("nan"))
-        rows.append((x0, "large" if sp else "small", int(st["started"][k]), int(st["ended"][k]), end,
+        # Points 0-3 start at the middle of the surface chord, 4-7 halfway up it (upstream).
+        start = "upstream" if p >= 4 else "mid-chord"
+        rows.append((x0, start, "large" if sp else "small", int(st["started"][k]), int(st["ended"][k]), end,
                      pole * st["end_dx_m"][k], st["end_dx_se_m"][k], excursion))
-    head = ("x0 [mm]", "species", "averaged", "ended", "pass [s]", "net drift [mm]", "SE [mm]",
+    head = ("x0 [mm]", "start", "species", "averaged", "ended", "pass [s]", "net drift [mm]", "SE [mm]",
             "poleward excursion [mm]")
     if md:
         print("| " + " | ".join(head) + " |")
@@ -45,8 +47,8 @@ def main():
     else:
         print("  ".join(head))
     for r in sorted(rows):
-        cells = ["%.1f" % (r[0] * 1e3), r[1], "%d" % r[2], "%d" % r[3], "%.2f" % r[4], "%+.2f" % (r[5] * 1e3),
-                 "%.2f" % (r[6] * 1e3), "%.2f" % (r[7] * 1e3)]
+        cells = ["%.1f" % (r[0] * 1e3), r[1], r[2], "%d" % r[3], "%d" % r[4], "%.2f" % r[5], "%+.2f" % (r[6] * 1e3),
+                 "%.2f" % (r[7] * 1e3), "%.2f" % (r[8] * 1e3)]
         print(("| " + " | ".join(cells) + " |") if md else "  ".join(cells))
 
 
