@@ -97,62 +97,72 @@ void hard_cases(Report& r, const ContactOptions& o) {
   }
   // Dense packing: 400 mixed 2 + 4 mm spheres in a box settle; the floor carries the weight.
   {
-    dem::ContactParameters cp;
-    cp.collision_time = 5e-4;  // the softer CI-tier collision time
-    cp.restitution = 0.3;
-    cp.faults = o.faults;
-    dem::SimulationSettings s;
-    s.dt = cp.collision_time / 20.0;
-    s.friction = 0.5;
-    s.skin = 4e-4;
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    dem::Particles p;
-    const double L = 0.02;
-    for (int k = 0; k < 400; ++k) {  // a loose lattice, then gravity packs it
-      const int ix = k % 5, iy = (k / 5) % 5, iz = k / 25;
-      const double rad = (k % 4 == 0 ? 2e-3 : 1e-3) * (0.95 + 0.1 * u(rng));
-      p.add({(ix + 0.5) * 4e-3, (iy + 0.5) * 4e-3, 2.5e-3 + iz * 4.2e-3}, rad, 1308.0);
-    }
-    dem::Simulation sim(std::move(p), cp, s);
-    sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, 0.5});
-    sim.add_wall(dem::FlatWall{{0, 0, 0}, {1, 0, 0}, {}, 0.5});
-    sim.add_wall(dem::FlatWall{{L, 0, 0}, {-1, 0, 0}, {}, 0.5});
-    sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 1, 0}, {}, 0.5});
-    sim.add_wall(dem::FlatWall{{0, L, 0}, {0, -1, 0}, {}, 0.5});
-    // With dissipation only, E = K + U + elastic can never rise (to the integrator's error).
-    double max_overlap = 0.0, max_rise = 0.0, e_prev = sim.mechanical_energy();
-    const double e0 = e_prev;
-    for (long k = 0; k < static_cast<long>(1.0 / s.dt); ++k) {
-      sim.step();
-      max_overlap = std::max(max_overlap, sim.max_overlap());
-      const double e_now = sim.mechanical_energy();
-      max_rise = std::max(max_rise, (e_now - e_prev) / std::fabs(e0));
-      e_prev = e_now;
-    }
-    double weight = 0.0;
-    for (std::size_t i = 0; i < sim.particles().size(); ++i) weight += sim.particles().mass[i] * 9.81;
-    // Floor force: total vertical wall force minus what the side walls carry by friction.
-    struct Floor : dem::ContactObserver {
-      double fz = 0.0;
-      void on_contact(const dem::ContactSample& c) override {
-        if (c.wall) fz += c.force.z;
+    // A broken law can blow the packing apart (the neighbour search then refuses non-finite
+    // positions): that is a failed row, and the suite goes on to its end.
+    std::string error;
+    try {
+      dem::ContactParameters cp;
+      cp.collision_time = 5e-4;  // the softer CI-tier collision time
+      cp.restitution = 0.3;
+      cp.faults = o.faults;
+      dem::SimulationSettings s;
+      s.dt = cp.collision_time / 20.0;
+      s.friction = 0.5;
+      s.skin = 4e-4;
+      std::mt19937_64 rng(7);
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      dem::Particles p;
+      const double L = 0.02;
+      for (int k = 0; k < 400; ++k) {  // a loose lattice, then gravity packs it
+        const int ix = k % 5, iy = (k / 5) % 5, iz = k / 25;
+        const double rad = (k % 4 == 0 ? 2e-3 : 1e-3) * (0.95 + 0.1 * u(rng));
+        p.add({(ix + 0.5) * 4e-3, (iy + 0.5) * 4e-3, 2.5e-3 + iz * 4.2e-3}, rad, 1308.0);
       }
-    } floor;
-    sim.set_observer(&floor);
-    sim.step();
-    const double ke = sim.kinetic_energy();
-    char q[128];
-    std::snprintf(q, sizeof q, "dense packing (400, 1 s): walls carry the weight (KE = %.1e J)", ke);
-    r.add(g, q, floor.fz / weight, 1.0, 1e-3, "static equilibrium of the whole packing", true);
-    // Overlap bound: an undamped binary impact at the free-fall speed from the top layer,
-    // δ ≤ v/ω0 with v = √(2 g H), relative to the smallest contact r_i + r_j ≈ 1.9 mm.
-    const double H = 2.5e-3 + 15 * 4.2e-3;
-    const double bound = std::sqrt(2 * 9.81 * H) / std::sqrt(sim.law().omega0_squared()) / 1.9e-3;
-    r.add(g, "dense packing: largest overlap / (r_i + r_j) during settling", max_overlap, 0.0, bound,
-          "free-fall impact bound sqrt(2gH)/w0 (tc = 5e-4 s)");
-    r.add(g, "dense packing: largest rise of E over one step / |E0|", max_rise, 0.0, 1e-6,
-          "dissipation only: E never increases; tol 1e-6");
+      dem::Simulation sim(std::move(p), cp, s);
+      sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, 0.5});
+      sim.add_wall(dem::FlatWall{{0, 0, 0}, {1, 0, 0}, {}, 0.5});
+      sim.add_wall(dem::FlatWall{{L, 0, 0}, {-1, 0, 0}, {}, 0.5});
+      sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 1, 0}, {}, 0.5});
+      sim.add_wall(dem::FlatWall{{0, L, 0}, {0, -1, 0}, {}, 0.5});
+      // With dissipation only, E = K + U + elastic can never rise (to the integrator's error).
+      double max_overlap = 0.0, max_rise = 0.0, e_prev = sim.mechanical_energy();
+      const double e0 = e_prev;
+      for (long k = 0; k < static_cast<long>(1.0 / s.dt); ++k) {
+        sim.step();
+        max_overlap = std::max(max_overlap, sim.max_overlap());
+        const double e_now = sim.mechanical_energy();
+        max_rise = std::max(max_rise, (e_now - e_prev) / std::fabs(e0));
+        e_prev = e_now;
+      }
+      double weight = 0.0;
+      for (std::size_t i = 0; i < sim.particles().size(); ++i) weight += sim.particles().mass[i] * 9.81;
+      // Floor force: total vertical wall force minus what the side walls carry by friction.
+      struct Floor : dem::ContactObserver {
+        double fz = 0.0;
+        void on_contact(const dem::ContactSample& c) override {
+          if (c.wall) fz += c.force.z;
+        }
+      } floor;
+      sim.set_observer(&floor);
+      sim.step();
+      const double ke = sim.kinetic_energy();
+      char q[128];
+      std::snprintf(q, sizeof q, "dense packing (400, 1 s): walls carry the weight (KE = %.1e J)", ke);
+      r.add(g, q, floor.fz / weight, 1.0, 1e-3, "static equilibrium of the whole packing", true);
+      // Overlap bound: an undamped binary impact at the free-fall speed from the top layer,
+      // δ ≤ v/ω0 with v = √(2 g H), relative to the smallest contact r_i + r_j ≈ 1.9 mm.
+      const double H = 2.5e-3 + 15 * 4.2e-3;
+      const double bound = std::sqrt(2 * 9.81 * H) / std::sqrt(sim.law().omega0_squared()) / 1.9e-3;
+      r.add(g, "dense packing: largest overlap / (r_i + r_j) during settling", max_overlap, 0.0, bound,
+            "free-fall impact bound sqrt(2gH)/w0 (tc = 5e-4 s)");
+      r.add(g, "dense packing: largest rise of E over one step / |E0|", max_rise, 0.0, 1e-6,
+            "dissipation only: E never increases; tol 1e-6");
+  
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+    r.add_property(g, "dense packing (400, 1 s): the run ends without an error" + (error.empty() ? "" : ": " + error),
+                   error.empty(), "a stable contact law keeps every position finite");
   }
   // A time step beyond the stable bound is refused before the run, naming the bound.
   {
