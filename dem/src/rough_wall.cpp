@@ -24,18 +24,12 @@ class Grid {
   std::size_t nearest_index(const Vec3& q, std::size_t skip = SIZE_MAX) const {
     double best = INFINITY;
     std::size_t found = SIZE_MAX;
-    const long cx = c(q.x), cy = c(q.y), cz = c(q.z);
-    for (long a = -2; a <= 2; ++a)
-      for (long b = -2; b <= 2; ++b)
-        for (long d = -2; d <= 2; ++d) {
-          const auto it = cells_.find(sparse_cell_key(cx + a, cy + b, cz + d));
-          if (it == cells_.end()) continue;
-          for (auto i : it->second)
-            if (const double r = norm(pts_[i] - q); i != skip && r < best) {
-              best = r;
-              found = i;
-            }
-        }
+    for_each_near(q, [&](std::size_t i, double r) {
+      if (i != skip && r < best) {
+        best = r;
+        found = i;
+      }
+    });
     return found;
   }
   double nearest(const Vec3& q, std::size_t skip = SIZE_MAX) const {
@@ -45,18 +39,24 @@ class Grid {
   // Indices of the points within r of q (r at most 2 cells).
   void within(const Vec3& q, double r, std::vector<std::size_t>& out) const {
     out.clear();
+    for_each_near(q, [&](std::size_t i, double d) {
+      if (d <= r) out.push_back(i);
+    });
+  }
+
+ private:
+  // f(index, distance) for every point in the ±2 cells around q.
+  template <class F>
+  void for_each_near(const Vec3& q, F&& f) const {
     const long cx = c(q.x), cy = c(q.y), cz = c(q.z);
     for (long a = -2; a <= 2; ++a)
       for (long b = -2; b <= 2; ++b)
         for (long d = -2; d <= 2; ++d) {
           const auto it = cells_.find(sparse_cell_key(cx + a, cy + b, cz + d));
           if (it == cells_.end()) continue;
-          for (auto i : it->second)
-            if (norm(pts_[i] - q) <= r) out.push_back(i);
+          for (auto i : it->second) f(i, norm(pts_[i] - q));
         }
   }
-
- private:
   long c(double v) const { return static_cast<long>(std::floor(v / cell_)); }
   std::uint64_t key(const Vec3& p) const { return sparse_cell_key(c(p.x), c(p.y), c(p.z)); }
   const std::vector<Vec3>& pts_;

@@ -3,6 +3,7 @@
 # same achieved fill, to the digit) and records where its bed came from. A bed that does not fit the case (another
 # tumbler radius) is refused naming --bed, and nothing is left behind.
 # Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
+include(${CMAKE_CURRENT_LIST_DIR}/expect_refused.cmake)
 file(READ ${CASE} text)
 string(REGEX REPLACE "duration_s = [0-9.]+" "duration_s = 0.05" text "${text}")
 string(REGEX REPLACE "settle_s = [0-9.]+" "settle_s = 0.1" text "${text}")
@@ -34,17 +35,8 @@ execute_process(COMMAND h5dump -a /bed ${WORKDIR}/b.h5 OUTPUT_VARIABLE bed_attr)
 if(NOT bed_attr MATCHES "read from .*bed.txt")
   message(FATAL_ERROR "the run does not record its bed:\n${bed_attr}")
 endif()
-execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/small.toml --out ${WORKDIR}/small/c.h5 --quiet --bed ${WORKDIR}/bed.txt
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc EQUAL 0)
-  message(FATAL_ERROR "a bed from a 2 cm tumbler was accepted by a 1.7 cm one")
-endif()
-if(NOT err MATCHES "--bed .*bed.txt: particle [0-9]+ reaches .* outside tumbler.radius_m = 0.017")
-  message(FATAL_ERROR "the refusal does not name the bed and the radius:\n${err}")
-endif()
-file(GLOB left ${WORKDIR}/small/*)
-if(left)
-  message(FATAL_ERROR "a refused bed left files behind: ${left}")
-endif()
-message(STATUS "${fill_a} from the run and from its saved bed; refused: ${err}")
+expect_refused("a bed from a 2 cm tumbler in a 1.7 cm one"
+  "--bed .*bed.txt: particle [0-9]+ reaches .* outside tumbler.radius_m = 0.017"
+  ${WORKDIR}/small ${WORKDIR}/small.toml --out ${WORKDIR}/small/c.h5 --bed ${WORKDIR}/bed.txt)
+message(STATUS "${fill_a} from the run and from its saved bed; refused: ${refusal}")
 file(REMOVE_RECURSE ${WORKDIR})

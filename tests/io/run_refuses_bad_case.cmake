@@ -3,6 +3,7 @@
 # missing keys, wrong types, values out of range, keys that contradict each other, a rough wall
 # whose holes a particle could pass, a syntax error). Each mistake is made by editing a copy of
 # the shipped CI case. (No brackets in the patterns: they would break CMake list splitting.) Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
+include(${CMAKE_CURRENT_LIST_DIR}/expect_refused.cmake)
 file(READ ${CASE} good)
 set(mistakes
   "fill = 0.3|fill = 1.3|tumbler.fill = 1.3: must be in .0, 0.95."
@@ -38,18 +39,7 @@ foreach(m IN LISTS mistakes)
   file(REMOVE_RECURSE ${WORKDIR})
   file(MAKE_DIRECTORY ${WORKDIR}/out)
   file(WRITE ${WORKDIR}/bad.toml "${bad}")
-  execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/bad.toml --out ${WORKDIR}/out/run.h5 --quiet
-    WORKING_DIRECTORY ${WORKDIR}/out RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(rc EQUAL 0)
-    message(FATAL_ERROR "tumbler run accepted '${to}'")
-  endif()
-  if(NOT err MATCHES "${expected}")
-    message(FATAL_ERROR "for '${to}' the message lacks '${expected}':\n${err}")
-  endif()
-  file(GLOB left ${WORKDIR}/out/*)
-  if(left)
-    message(FATAL_ERROR "tumbler run on a bad case left files behind: ${left}")
-  endif()
-  message(STATUS "refused '${to}': ${err}")
+  expect_refused("'${to}'" "${expected}" ${WORKDIR}/out ${WORKDIR}/bad.toml --out ${WORKDIR}/out/run.h5)
+  message(STATUS "refused '${to}': ${refusal}")
 endforeach()
 file(REMOVE_RECURSE ${WORKDIR})

@@ -16,7 +16,6 @@
 #include "dem/analysis.hpp"
 #include "dem/filling.hpp"
 #include "dem/run.hpp"
-#include "dem/run_file.hpp"
 #include "dem/scene.hpp"
 
 namespace {
