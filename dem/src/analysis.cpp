@@ -113,6 +113,52 @@ double fill_below(double h, double R) {
 }
 
 namespace {
+// Volume of a sphere of radius r, centre at depth c, between depths a < b.
+double volume_between(double r, double c, double a, double b) {
+  const auto F = [r](double t) {
+    t = std::clamp(t, -r, r);
+    return std::numbers::pi * (r * r * t - t * t * t / 3.0);
+  };
+  return F(b - c) - F(a - c);
+}
+}  // namespace
+
+BulkSurface bulk_surface(const Particles& p, const FreeSurface& s, double R) {
+  BulkSurface out;
+  out.z0 = s.z0;
+  double d = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (flowing(p, i)) d = std::max(d, 2.0 * p.radius[i]);
+  if (!s.valid || d == 0.0) return out;
+  const Vec3 n = s.normal(), t = s.downhill(), o{0.0, 0.0, s.z0};
+  const double on = dot(o, n), ot = dot(o, t);
+  const double half_chord = std::sqrt(std::max(0.0, R * R - on * on));
+  const double X = 0.25 * R, U = 0.25 * half_chord;
+  const double s1 = d, s2 = 3.0 * d;  // whole layers of a lattice of spacing d: exact for it
+  // The column's deepest corner (|x| = X, |u| = U, depth s2) must stay d/2 inside the tumbler:
+  // |o + u t − s n|² + X² ≤ (R − d/2)², with o = (on) n + (ot) t.
+  const double reach2 = (on - s2) * (on - s2) + (std::fabs(ot) + U) * (std::fabs(ot) + U) + X * X;
+  if (reach2 > (R - 0.5 * d) * (R - 0.5 * d)) return out;
+  double above = 0.0, window = 0.0, count = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!flowing(p, i)) continue;
+    const Vec3 q = p.position(i);
+    if (std::fabs(q.x) >= X || std::fabs(dot(q - o, t)) >= U) continue;
+    const double c = s.depth(q), r = p.radius[i];
+    above += volume_between(r, c, -INFINITY, s1);
+    window += volume_between(r, c, s1, s2);
+    count += 1.0;
+  }
+  const double area = 4.0 * X * U;
+  out.solid_fraction = window / (area * (s2 - s1));
+  if (count < 10.0 || !(out.solid_fraction > 0.0)) return out;
+  out.shift = s1 - above / (area * out.solid_fraction);
+  out.z0 = s.z0 - out.shift / n.z;
+  out.valid = true;
+  return out;
+}
+
+namespace {
 // Mean downhill velocity in depth bins along the surface normal through the centre.
 std::map<int, std::pair<double, int>> depth_profile(const Particles& p, const FreeSurface& s, double bin, double half_width) {
   std::map<int, std::pair<double, int>> prof;

@@ -160,6 +160,7 @@ Case parse_case(const std::string& toml_text, const std::string& source_name) {
     c.mu = t.number("mu", closed(0.0, 10.0), c.mu);
     c.packing_fraction =
         t.optional_number("packing_fraction", closed(0.3, 0.74)).value_or(c.packing_fraction);
+    c.trim_to_fill = t.boolean("trim_to_fill", false);
     c.small = read_species(t.sub("small"), "small");
     c.large = read_species(t.sub("large"), "large");
     t.finish();
@@ -245,7 +246,8 @@ std::string to_toml(const Case& c) {
     << "[particles]\n"
     << "density = " << num(c.density) << "\n"
     << "mu = " << num(c.mu) << "\n"
-    << "packing_fraction = " << num(c.packing_fraction) << "\n";
+    << "packing_fraction = " << num(c.packing_fraction) << "\n"
+    << "trim_to_fill = " << (c.trim_to_fill ? "true" : "false") << "\n";
   for (const Species* s : {&c.small, &c.large})
     o << "\n[particles." << (s == &c.small ? "small" : "large") << "]\n"
       << "d_mm = " << float_text(mm_value(s->diameter)) << "\n"
@@ -290,7 +292,7 @@ bool same_case(const Case& a, const Case& b) {
   return a.name == b.name && a.radius == b.radius && a.fill == b.fill && a.rpm == b.rpm &&
          wall_same && a.mu_wall == b.mu_wall && a.density == b.density && a.mu == b.mu &&
          same_species(a.small, b.small) && same_species(a.large, b.large) &&
-         a.packing_fraction == b.packing_fraction &&
+         a.packing_fraction == b.packing_fraction && a.trim_to_fill == b.trim_to_fill &&
          a.contact.collision_time == b.contact.collision_time &&
          a.contact.restitution == b.contact.restitution &&
          a.contact.stiffness_ratio == b.contact.stiffness_ratio &&

@@ -21,7 +21,8 @@ double mean_volume(const Species& s) { return std::numbers::pi / 6.0 * mean_cube
 }  // namespace
 
 BedCounts bed_counts(const Case& c) {
-  const double solid = c.packing_fraction * c.fill * 4.0 / 3.0 * std::numbers::pi * std::pow(c.radius, 3);
+  const double solid = (c.trim_to_fill ? 1.0 + kTrimSurplus : 1.0) * c.packing_fraction * c.fill * 4.0 / 3.0 *
+                       std::numbers::pi * std::pow(c.radius, 3);
   return {static_cast<std::size_t>(std::llround(c.small.volume_share * solid / mean_volume(c.small))),
           static_cast<std::size_t>(std::llround(c.large.volume_share * solid / mean_volume(c.large)))};
 }

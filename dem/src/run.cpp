@@ -272,6 +272,17 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
         if (o.progress) std::fprintf(stderr, "\r  settling %3.0f %%", 100 * frac);
       });
       if (o.progress) std::fprintf(stderr, "\r  settled in %.1f s wall\n", std::chrono::duration<double>(Clock::now() - t0).count());
+      if (c.trim_to_fill) {
+        TrimmedBed t = trim_to_fill(sim->particles(), c);
+        log << "trimmed to the fill: " << t.small_removed << " small and " << t.large_removed
+            << " large particles removed from the top (fill " << t.fill_before << " -> " << t.fill_after
+            << "), " << t.bed.size() << " left; settling them again for " << 0.2 * c.settle_time << " s\n"
+            << std::flush;
+        file->set_attribute("trimmed", std::to_string(t.small_removed) + " small, " + std::to_string(t.large_removed) +
+                                           " large removed; " + std::to_string(t.bed.size()) + " particles left");
+        sim.emplace(build_scene(c, std::move(t.bed)));
+        resettle(*sim, c);
+      }
     }
     if (!o.bed_out.empty()) {
       write_bed_file(o.bed_out, sim->particles_by_id());
@@ -280,6 +291,12 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     const FreeSurface s0 = fit_free_surface(sim->particles(), c.radius);
     st.achieved_fill = fill_below(s0.z0, c.radius);
     log << "achieved bulk fill from the settled free surface: " << st.achieved_fill << " (requested " << c.fill << ")\n";
+    // The cross-check of that surface (analysis.hpp): how far below it the bulk surface lies.
+    if (const BulkSurface b0 = bulk_surface(sim->particles(), s0, c.radius); b0.valid) {
+      log << "  the bulk surface lies " << 1e3 * b0.shift << " mm below it (solid fraction " << b0.solid_fraction
+          << "; it would give a fill of " << fill_below(b0.z0, c.radius) << ")\n";
+      file->set_attribute("bulk_surface_shift_mm", 1e3 * b0.shift);
+    }
     file->set_attribute("achieved_fill", st.achieved_fill);
     start_rotation(*sim, c);
     sim->set_energy_tracking(c.energy_budget);

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem/analysis.hpp"
 #include "dem/filling.hpp"
 
 namespace dem {
@@ -50,6 +51,17 @@ Simulation build_scene(const Case& c, Particles bed) {
   return sim;
 }
 
+namespace {
+void stop_free_particles(Simulation& sim) {
+  auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed(i)) {
+      p.set_velocity(i, {});
+      p.set_spin(i, {});
+    }
+}
+}  // namespace
+
 void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress) {
   const double total = c.settle_time;
   ContactParameters soft = c.contact;
@@ -77,14 +89,71 @@ void settle(Simulation& sim, const Case& c, const std::function<void(double)>& p
     }
     done += st.seconds;
   }
-  // Stop the residual motion so that rotation starts from rest.
-  auto& p = sim.particles();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.fixed(i)) {
-      p.set_velocity(i, {});
-      p.set_spin(i, {});
-    }
+  stop_free_particles(sim);  // so that rotation starts from rest
   sim.set_contact(c.contact, c.dt());
+}
+
+namespace {
+double fill_of(const Particles& p, double R) { return fill_below(fit_free_surface(p, R).z0, R); }
+// The free particles of `p` but those marked, at rest.
+Particles without(const Particles& p, const std::vector<char>& removed, double density) {
+  Particles q;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed(i) && !removed[i]) q.add(p.position(i), p.radius[i], density, p.species[i]);
+  return q;
+}
+}  // namespace
+
+TrimmedBed trim_to_fill(const Particles& settled, const Case& c) {
+  // Removal order: the highest particle of the species whose removed volume lags its share.
+  std::vector<std::size_t> by_height[2];
+  for (std::size_t i = 0; i < settled.size(); ++i)
+    if (!settled.fixed(i) && settled.species[i] >= 0) by_height[settled.species[i] == kLarge ? 1 : 0].push_back(i);
+  for (auto& v : by_height)
+    std::stable_sort(v.begin(), v.end(), [&](std::size_t a, std::size_t b) { return settled.z[a] > settled.z[b]; });
+  const double share[2] = {c.small.volume_share, c.large.volume_share};
+  double removed_volume[2] = {0.0, 0.0};
+  std::size_t next[2] = {0, 0};
+  std::vector<std::size_t> order;
+  while (next[0] < by_height[0].size() || next[1] < by_height[1].size()) {
+    const int s = next[0] == by_height[0].size()   ? 1
+                  : next[1] == by_height[1].size() ? 0
+                  : removed_volume[0] / share[0] <= removed_volume[1] / share[1] ? 0
+                                                                                  : 1;
+    const std::size_t i = by_height[s][next[s]++];
+    order.push_back(i);
+    removed_volume[s] += std::pow(settled.radius[i], 3);
+  }
+  const auto fill_after_removing = [&](std::size_t m, Particles* out) {
+    std::vector<char> removed(settled.size(), 0);
+    for (std::size_t k = 0; k < m; ++k) removed[order[k]] = 1;
+    Particles q = without(settled, removed, c.density);
+    const double f = fill_of(q, c.radius);
+    if (out) *out = std::move(q);
+    return f;
+  };
+  TrimmedBed t;
+  t.fill_before = fill_after_removing(0, nullptr);
+  if (!(t.fill_before > c.fill))
+    throw std::runtime_error("trim_to_fill: the settled bed fills " + std::to_string(t.fill_before) +
+                             ", not above the case's fill " + std::to_string(c.fill) + ": nothing to trim");
+  // The fewest removals that bring the fill to the case's (it falls steadily as the top goes,
+  // by 0.001 for one large particle at R = 2.5 cm); never more than half the bed.
+  std::size_t lo = 0, hi = order.size() / 2;
+  while (lo + 1 < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    (fill_after_removing(mid, nullptr) > c.fill ? lo : hi) = mid;
+  }
+  t.fill_after = fill_after_removing(hi, &t.bed);
+  for (std::size_t k = 0; k < hi; ++k) (settled.species[order[k]] == kLarge ? t.large_removed : t.small_removed)++;
+  return t;
+}
+
+void resettle(Simulation& sim, const Case& c) {
+  sim.set_contact(c.contact, c.dt());
+  const auto steps = static_cast<std::uint64_t>(std::ceil(0.2 * c.settle_time / c.dt()));
+  sim.run(steps);
+  stop_free_particles(sim);
 }
 
 void start_rotation(Simulation& sim, const Case& c) {

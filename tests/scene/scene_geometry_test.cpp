@@ -179,6 +179,64 @@ TEST(FillingAndSurface, LooseBedHasTheCaseCountsAndTheFillFormulaInverts) {
     EXPECT_NEAR(dem::fill_below(reduced::make_bed(0.035, f).surface_height, 0.035), f, 1e-9);
 }
 
+namespace {
+// A simple cubic lattice of spheres of diameter d inside the sphere R, centres at z < top (the
+// layers at z = top − (k + ½) d); `half_layer` adds every other site of one more layer on top.
+dem::Particles lattice_bed(double R, double d, double top, bool half_layer) {
+  dem::Particles p;
+  const int m = static_cast<int>(R / d) + 1;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = 0; k <= 2 * m; ++k) {
+        const Vec3 q{(i + 0.5) * d, (j + 0.5) * d, top - (k - 0.5) * d};
+        const bool extra = k == 0;
+        if (extra && (!half_layer || (i + j) % 2 != 0)) continue;
+        if (norm(q) + 0.5 * d < R) p.add(q, 0.5 * d, 1000.0, (i + j + k) % 2 ? dem::kSmall : dem::kLarge);
+      }
+  return p;
+}
+}  // namespace
+
+TEST(FillingAndSurface, BulkSurfaceOfALatticeIsItsTopAndAHalfLayerRaisesItByHalf) {
+  // Layers d apart: the solid of whole layers is the same whatever their phase, so the bulk
+  // surface of a lattice bed is the top of its top layer, where the fitted surface (the tops of
+  // the highest particles) lies too. Half a layer more on top raises the bulk surface by d/2
+  // (to the column's count of the extra sites) and the fitted one by d.
+  const double R = 0.035, d = 0.003, top = -0.006;
+  const auto full = lattice_bed(R, d, top, false);
+  const auto fs = dem::fit_free_surface(full, R);
+  ASSERT_TRUE(fs.valid);
+  EXPECT_NEAR(fs.z0, top, 1e-12);
+  const auto b = dem::bulk_surface(full, fs, R);
+  ASSERT_TRUE(b.valid);
+  EXPECT_NEAR(b.z0, top, 1e-12);
+  // φ_b: π/6 times the column's lattice sites over its area (|x| < R/4, |y| < ¼ half chord).
+  const auto sites = [d](double half) { return 2.0 * std::floor(half / d + 0.5); };
+  const double X = 0.25 * R, U = 0.25 * std::sqrt(R * R - top * top);
+  EXPECT_NEAR(b.solid_fraction, std::numbers::pi / 6.0 * sites(X) * sites(U) * d * d / (4.0 * X * U), 1e-12);
+  // The same from a reference surface half a diameter higher, whose window then cuts layers
+  // through their middles (whole volumes binned by centre would put the surface d/2 off).
+  dem::FreeSurface higher = fs;
+  higher.z0 = top + 0.5 * d;
+  const auto bh = dem::bulk_surface(full, higher, R);
+  ASSERT_TRUE(bh.valid);
+  EXPECT_NEAR(bh.z0, top, 1e-12);
+  const auto half = lattice_bed(R, d, top, true);
+  const auto hs = dem::fit_free_surface(half, R);
+  EXPECT_NEAR(hs.z0, top + d, 1e-12);
+  const auto hb = dem::bulk_surface(half, hs, R);
+  ASSERT_TRUE(hb.valid);
+  EXPECT_NEAR(hb.z0, top + 0.5 * d, 0.05 * d);
+  EXPECT_NEAR(hb.shift, 0.5 * d, 0.05 * d);
+  // Too shallow for the window (f ≈ 0.05): not valid, and z0 stays the fitted one.
+  const auto shallow = lattice_bed(R, d, -0.026, false);
+  const auto ss = dem::fit_free_surface(shallow, R);
+  ASSERT_TRUE(ss.valid);
+  const auto sb = dem::bulk_surface(shallow, ss, R);
+  EXPECT_FALSE(sb.valid);
+  EXPECT_EQ(sb.z0, ss.z0);
+}
+
 TEST(Corotation, SolidBodyRotationReadsOneAndAHalfSpeedBedReadsAHalf) {
   // The slip measure on a bed in exact solid-body rotation v = Ω x̂ × r: 1 for Ω = ω, ½ for
   // Ω = ω/2 (a bed slipping at half the wall's rate), for the whole bed and the outer layer.

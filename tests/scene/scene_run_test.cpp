@@ -58,17 +58,55 @@ dem::Simulation settled(const dem::Case& c) {
 
 }  // namespace
 
-TEST(TumblerScene, SettledBedReachesTheRequestedFill) {
-  // Tolerance: the counts assume a packing fraction of 0.6; random packings of this mixture
-  // settle at 0.58–0.64 (±5 % of f), and the fitted surface is rough on the scale d/R.
+// Counts sized by a packing fraction of 0.6: the CI tier's bed reaches the fill within ±0.03
+// (random packings of this mixture settle at 0.58–0.64, ±5 % of f). With the paper's contact
+// the same counts fill 0.333 (docs/tumbler-scene.md): there, cases trim (the next test).
+#ifndef TUMBLER_PAPER_TIER
+TEST(TumblerScene, SettledBedFromCountsReachesTheRequestedFill) {
   for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
     const auto c = ci_case(wall);
     const auto sim = settled(c);
     const auto s = dem::fit_free_surface(sim.particles(), c.radius);
     ASSERT_TRUE(s.valid);
     EXPECT_LT(std::fabs(s.angle_deg), 3.0);  // at rest the surface is level
-    EXPECT_NEAR(dem::fill_below(s.z0, c.radius), c.fill, 0.03);
+    const double fill = dem::fill_below(s.z0, c.radius);
+    const auto b = dem::bulk_surface(sim.particles(), s, c.radius);
+    ASSERT_TRUE(b.valid);
+    std::printf("fill %.4f; the bulk surface %.2f mm below (phi_b %.3f)\n", fill, 1e3 * b.shift, b.solid_fraction);
+    EXPECT_NEAR(fill, c.fill, 0.03);
     EXPECT_LT(sim.kinetic_energy(), 1e-9);
+  }
+}
+#endif
+
+// particles.trim_to_fill: a 15 % surplus settled, its top removed, settled again. The fill is
+// then the case's to within ±0.01 (one large particle moves it by 0.001 here, and the bed
+// settles a little once its top has gone), with the species' volumes still equal to ±1 %.
+TEST(TumblerScene, TrimmedBedReachesTheRequestedFill) {
+  for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
+    auto c = ci_case(wall);
+    c.trim_to_fill = true;
+    const auto sim = settled(c);
+    auto t = dem::trim_to_fill(sim.particles(), c);
+    EXPECT_GT(t.fill_before, c.fill + 0.02);  // the surplus overfills
+    auto trimmed = dem::build_scene(c, std::move(t.bed));
+    dem::resettle(trimmed, c);
+    const auto& p = trimmed.particles();
+    const auto s = dem::fit_free_surface(p, c.radius);
+    ASSERT_TRUE(s.valid);
+    EXPECT_LT(std::fabs(s.angle_deg), 3.0);
+    const double fill = dem::fill_below(s.z0, c.radius);
+    const auto b = dem::bulk_surface(p, s, c.radius);
+    ASSERT_TRUE(b.valid);
+    double v[2] = {0.0, 0.0};
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed(i)) v[p.species[i] == dem::kLarge ? 1 : 0] += std::pow(p.radius[i], 3);
+    std::printf("trimmed: %zu small + %zu large removed, fill %.4f -> %.4f, after settling again %.4f (bulk surface "
+                "%.2f mm below); small volume share %.4f\n",
+                t.small_removed, t.large_removed, t.fill_before, t.fill_after, fill, 1e3 * b.shift, v[0] / (v[0] + v[1]));
+    EXPECT_NEAR(fill, c.fill, 0.01);
+    EXPECT_NEAR(v[0] / (v[0] + v[1]), 0.5, 0.01);
+    EXPECT_LT(trimmed.kinetic_energy(), 1e-9);
   }
 }
 
@@ -308,12 +346,14 @@ TEST(TumblerScene, ResortBalancesTheLanesContacts) {
   for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
     auto c = ci_case(wall);
     auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
-    // 0.1 s (4000 steps at the CI tier): the loose bed has landed.
-    const auto every = static_cast<std::uint64_t>(std::llround(0.1 / c.dt()));
+    // 0.3 s: the loose bed has landed (at 0.1 s, with the paper's contact, it held 0.8 contacts
+    // a particle, and one particle's contacts were 1 % of them).
+    const auto every = static_cast<std::uint64_t>(std::llround(0.3 / c.dt()));
     sim.set_resort_every(every);
     sim.run(every + 1);  // one step after the re-sort: the contacts it balanced
     const auto lanes = sim.lane_loads();
     const double a = static_cast<double>(lanes[0].contacts), b = static_cast<double>(lanes[1].contacts);
+    std::printf("lane contacts %.0f / %.0f of %zu particles\n", a, b, sim.particles().size());
     EXPECT_GT(a + b, 1000.0);
     EXPECT_LT(std::fabs(a - b), 0.01 * (a + b)) << a << " / " << b;
   }

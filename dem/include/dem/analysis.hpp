@@ -37,6 +37,24 @@ FreeSurface fit_free_surface(const Particles& p, double R);
 // Bulk fill of a sphere of radius R below a horizontal surface at height h: (1 + η)²(2 − η)/4.
 double fill_below(double h, double R);
 
+// The bed's bulk surface: the plane parallel to `s` (a Gibbs dividing surface) below which the
+// bed, at the solid fraction φ_b of its interior, would hold the solid that a column through the
+// middle of the bed holds: the check that the fitted surface, which runs along the tops of the
+// highest particles, measures the bed's fill. For a lattice of layers the two coincide; on six
+// settled random beds of 2 + 4 mm at R = 2.5 cm the bulk surface lay −0.16 ± 0.21 mm below it
+// (sd 0.53 mm, the estimate's noise from its narrow column: docs/tumbler-scene.md). Column: |x| < R/4, |u| < a quarter of the surface's
+// half chord (u along the surface); particles counted by their centres, their volumes cut
+// exactly by depth; φ_b from depths d_max to 3 d_max below the fitted surface. Not valid (z0 =
+// the fitted one) when that window does not fit d_max/2 inside the tumbler (2 + 4 mm: below
+// f = 0.15 at R = 3.5 cm, 0.26 at 2.5 cm).
+struct BulkSurface {
+  double z0 = 0.0;              // height at y = 0 [m]
+  double shift = 0.0;           // its distance below the fitted surface, along the normal [m]
+  double solid_fraction = 0.0;  // φ_b
+  bool valid = false;
+};
+BulkSurface bulk_surface(const Particles& p, const FreeSurface& s, double R);
+
 // Depth (along the surface normal, at the centre x ≈ 0, y ≈ 0) where the mean downhill velocity
 // changes sign: the flowing layer over the bed in solid-body rotation. NaN if not found.
 double flowing_layer_thickness(const Particles& p, const FreeSurface& s, double bin);

@@ -35,6 +35,7 @@ struct Case {
   Species small{"small", 2e-3, 0.05, 0.5};
   Species large{"large", 4e-3, 0.05, 0.5};
   double packing_fraction = 0.6; // solid fraction of the bed used to size the particle counts
+  bool trim_to_fill = false;     // settle a surplus, then remove the top to the fill (scene.hpp)
   // [contact]
   ContactParameters contact;     // collision_time_s, restitution, stiffness_ratio, tangential,
                                  // clamp_attraction

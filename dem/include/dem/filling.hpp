@@ -19,6 +19,9 @@ constexpr int kSmall = 0, kLarge = 1, kWall = -1;  // species ids
 struct BedCounts {
   std::size_t small = 0, large = 0;
 };
+// With particles.trim_to_fill the counts hold this much more solid, to be trimmed once settled
+// (scene.hpp: trim_to_fill).
+inline constexpr double kTrimSurplus = 0.15;
 BedCounts bed_counts(const Case& c);
 
 // Throws std::invalid_argument if the loose bed does not fit in the tumbler.

@@ -39,6 +39,23 @@ RoughWallStats rough_wall_stats_of(const Case& c, const Simulation& sim);
 // progress(fraction) is called now and then.
 void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress = {});
 
+// particles.trim_to_fill: the loose bed holds kTrimSurplus more solid than packing_fraction
+// gives (bed_counts, filling.hpp); once it has settled, its highest particles are removed, each species in
+// proportion to its volume share, until the free surface (analysis.hpp, fit_free_surface: the
+// run's achieved fill) gives the case's fill.
+// The packing a bed settles to depends on the contact (with the paper's, 0.33 at R = 2.5 cm for
+// 0.3 asked: docs/tumbler-scene.md); trimming makes the fill the case's, whatever the packing.
+struct TrimmedBed {
+  Particles bed;  // the free particles that stay, at rest
+  std::size_t small_removed = 0, large_removed = 0;
+  double fill_before = 0.0, fill_after = 0.0;  // fill_below(fit_free_surface(...).z0)
+};
+// Throws std::runtime_error when the settled bed is below the fill already (nothing to trim).
+TrimmedBed trim_to_fill(const Particles& settled, const Case& c);
+// After trim_to_fill: the trimmed bed settles again at the case's contact for a fifth of
+// settle_s (the last stage of settle()), and is stopped.
+void resettle(Simulation& sim, const Case& c);
+
 // Starts the wall turning at the case's rpm (the smooth sphere's surface velocity, or the rigid
 // rotation of the rough wall's particles).
 void start_rotation(Simulation& sim, const Case& c);

@@ -1,0 +1,31 @@
+# particles.trim_to_fill through `tumbler run`: the run fills a surplus, settles it, removes the
+# top, settles again, reports the achieved fill within ±0.01 of the case's and records what it
+# removed (the /trimmed attribute). Without trimming the same case reaches 0.30 ± 0.03 only.
+# Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
+file(READ ${CASE} text)
+string(REGEX REPLACE "duration_s = [0-9.]+" "duration_s = 0.05" text "${text}")
+string(REPLACE "pictures = true" "pictures = false" text "${text}")
+string(REPLACE "packing_fraction = 0.6" "packing_fraction = 0.6\ntrim_to_fill = true" text "${text}")
+if(NOT text MATCHES "trim_to_fill = true")
+  message(FATAL_ERROR "the CI case has no packing_fraction line to add trim_to_fill after")
+endif()
+file(REMOVE_RECURSE ${WORKDIR})
+file(MAKE_DIRECTORY ${WORKDIR})
+file(WRITE ${WORKDIR}/trim.toml "${text}")
+execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/trim.toml --out ${WORKDIR}/t.h5 --quiet
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the trimmed run failed:\n${out}\n${err}")
+endif()
+string(REGEX MATCH "achieved fill +([0-9.]+)" line "${out}")
+set(fill ${CMAKE_MATCH_1})
+if(NOT fill OR fill LESS 0.29 OR fill GREATER 0.31)
+  message(FATAL_ERROR "achieved fill '${fill}' is not 0.30 +- 0.01:\n${out}")
+endif()
+execute_process(COMMAND h5dump -a /trimmed ${WORKDIR}/t.h5 OUTPUT_VARIABLE trimmed)
+if(NOT trimmed MATCHES "[1-9][0-9]* small, [0-9]+ large removed; [0-9]+ particles left")
+  message(FATAL_ERROR "the run does not record what it trimmed:\n${trimmed}")
+endif()
+string(REGEX MATCH "[0-9]+ small, [0-9]+ large removed; [0-9]+ particles left" what "${trimmed}")
+message(STATUS "achieved fill ${fill}; ${what}")
+file(REMOVE_RECURSE ${WORKDIR})
