@@ -41,7 +41,7 @@ worker() {
       [[ -f $out || -f out/study/$name.failed ]] && continue   # complete, or failed (see its log)
       pending=1
       local resume=(--force)   # no checkpoint yet: start again (replaces a stray .partial)
-      [[ -f $out.ckpt ]] && resume=(--resume)
+      [[ -f $out.ckpt || -f $out.settle.ckpt ]] && resume=(--resume)
       echo "== $(date -u +%FT%TZ) $name ${resume[*]}"
       nice -n 19 out/study/tumbler run "$case" --out "$out" "${resume[@]}" --until-settled \
         --stop-after "$chunk" --quiet >>"out/study/$name.log" 2>&1 ||

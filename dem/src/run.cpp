@@ -113,6 +113,33 @@ RunState load_state(std::istream& in) {
   return s;
 }
 
+// The checkpoint of a run still settling: where the settle is, and the simulation. Atomic too.
+constexpr std::uint64_t kSettleMagic = 0x31454c5454455353ULL;  // "SSETTLE1"
+void write_settle_checkpoint(const std::string& path, const Simulation& sim, const SettlePoint& at) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
+    binary::put(f, kSettleMagic);
+    binary::put(f, at.stage);
+    binary::put(f, at.step);
+    sim.save(f);
+    if (!f) throw std::runtime_error("writing checkpoint " + tmp + " failed");
+  }
+  fs::rename(tmp, path);
+}
+SettlePoint read_settle_checkpoint(const std::string& path, Simulation& sim) {
+  std::ifstream f(path, std::ios::binary);
+  std::uint64_t magic = 0;
+  binary::get(f, magic);
+  if (!f || magic != kSettleMagic) throw std::runtime_error(path + " is not a tumbler settling checkpoint");
+  SettlePoint at;
+  binary::get(f, at.stage);
+  binary::get(f, at.step);
+  sim.load(f);
+  return at;
+}
+
 // Writes the checkpoint beside the output, atomically (temporary name, then rename).
 void write_checkpoint(const std::string& path, const Simulation& sim, const RunState& st,
                       const PassTracker& tracker, const TrajectoryAverager& traj) {
@@ -202,15 +229,11 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   TrajectoryAverager traj(0, traj_settings);
   std::optional<Simulation> sim;
   std::optional<RunFile> file;
-  if (o.resume) {
-    std::ifstream f(ckpt, std::ios::binary);
-    if (!f) throw std::runtime_error("--resume: no checkpoint " + ckpt + " (the run never reached one; start it again)");
-    st = load_state(f);
-    tracker.load(f);
-    traj.load(f);
-    sim.emplace(Particles{}, c.contact, settings_of(c));  // load() brings the walls back
-    sim->load(f);
-    // The skin and the thread count change only the cost (tests/scene): they may differ.
+  // A run killed while settling has only the settling checkpoint: --resume continues the settle.
+  const std::string settle_ckpt = o.output + ".settle.ckpt";
+  const bool resume_settling = o.resume && !fs::exists(ckpt) && fs::exists(settle_ckpt);
+  // The skin and the thread count change only the cost (tests/scene): they may differ.
+  const auto take_resumed_case = [&] {
     Case started = parse_case(read_attribute_string(o.output + ".partial", "case_toml"), "the run's stored case");
     const double old_skin = sim->settings().skin;
     started.skin = c.skin;
@@ -221,56 +244,93 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     sim->set_cost_settings(settings_of(c).skin, c.threads);
     if (sim->settings().skin != old_skin)
       log << "resuming with skin " << sim->settings().skin * 1e3 << " mm (was " << old_skin * 1e3 << " mm)\n";
-    // Snapshots and profiles carry the rotation time tk(k) = k dt (k steps since rotation began),
-    // not the simulation clock (which includes settling): trim by the same time.
-    const double t_rotation = static_cast<double>(sim->steps() - st.rotation_step0) * c.dt();
-    // Which build continued the run, from when: a run resumed on another binary is still one run
-    // only if that binary computes the same bits (docs/results.md keeps such switches).
+  };
+  // Which build continued the run, from when: a run resumed on another binary is still one run
+  // only if that binary computes the same bits (docs/results.md keeps such switches).
+  const auto record_resume = [&](const std::string& when) {
     std::string resumed;
     try {
       resumed = read_attribute_string(o.output + ".partial", "resumed_by") + "\n";
     } catch (const std::exception&) {
     }
-    file.emplace(RunFile::reopen(o.output, t_rotation));
     const auto& bi = build_info();
-    file->set_attribute("resumed_by", resumed + bi.git_revision + " (" + bi.compiler_flags + ") at t = " +
-                                          std::to_string(t_rotation) + " s of rotation" +
+    file->set_attribute("resumed_by", resumed + bi.git_revision + " (" + bi.compiler_flags + ") at " + when +
                                           (o.until_settled ? ", --until-settled" : ""));
+  };
+  if (o.resume && !resume_settling) {
+    std::ifstream f(ckpt, std::ios::binary);
+    if (!f) throw std::runtime_error("--resume: no checkpoint " + ckpt + " (the run never reached one; start it again)");
+    st = load_state(f);
+    tracker.load(f);
+    traj.load(f);
+    sim.emplace(Particles{}, c.contact, settings_of(c));  // load() brings the walls back
+    sim->load(f);
+    take_resumed_case();
+    // Snapshots and profiles carry the rotation time tk(k) = k dt (k steps since rotation began),
+    // not the simulation clock (which includes settling): trim by the same time.
+    const double t_rotation = static_cast<double>(sim->steps() - st.rotation_step0) * c.dt();
+    file.emplace(RunFile::reopen(o.output, t_rotation));
+    record_resume("t = " + std::to_string(t_rotation) + " s of rotation");
     log << "resuming " << o.output << " at t = " << t_rotation << " s of rotation (step " << sim->steps() << ")\n";
   } else {
-    Particles bed;
-    if (!o.bed_in.empty()) {
-      bed = read_bed_file(o.bed_in, c.density);
-      check_bed(bed, c, "--bed " + o.bed_in);
+    SettlePoint settled_from;
+    if (resume_settling) {
+      if (!o.bed_in.empty()) throw std::runtime_error("--resume: this run fills and settles its own bed; drop --bed");
+      sim.emplace(Particles{}, c.contact, settings_of(c));
+      settled_from = read_settle_checkpoint(settle_ckpt, *sim);
+      take_resumed_case();
+      file.emplace(RunFile::reopen(o.output, 0.0));
+      record_resume("settling stage " + std::to_string(settled_from.stage) + ", step " +
+                    std::to_string(settled_from.step));
+      log << "resuming " << o.output << " while settling (stage " << settled_from.stage << ", step "
+          << settled_from.step << ")\n";
     } else {
-      bed = fill_loose_bed(c, c.seed);
+      Particles bed;
+      if (!o.bed_in.empty()) {
+        bed = read_bed_file(o.bed_in, c.density);
+        check_bed(bed, c, "--bed " + o.bed_in);
+      } else {
+        bed = fill_loose_bed(c, c.seed);
+      }
+      sim.emplace(build_scene(c, std::move(bed)));
+      const std::string scene_text = describe_scene(c, *sim);  // measures a rough wall: once
+      const auto& bi = build_info();
+      Attributes attrs{{"case_toml", to_toml(c)}, {"case_file", o.case_path},
+                       {"git_revision", bi.git_revision}, {"build_type", bi.build_type},
+                       {"compiler", bi.compiler}, {"compiler_flags", bi.compiler_flags},
+                       {"dt", c.dt()}, {"gamma_n", sim->law().gamma()},
+                       {"stable_dt", sim->law().stable_time_step()}, {"radius", c.radius},
+                       {"scene", scene_text},
+                       {"bed", o.bed_in.empty() ? std::string("filled and settled by the run")
+                                                : "read from " + o.bed_in + " (not settled again)"}};
+      // (An existing run file or .partial gets RunFile::create's own advice, --resume among it.)
+      if (!o.force && !fs::exists(o.output) && !fs::exists(o.output + ".partial"))
+        for (const std::string& f : side_outputs(o.output, c.rpm))
+          if (fs::exists(f))
+            throw RunFileError(f + " exists (an earlier run's); refusing to overwrite it (use --force to replace it)");
+      file.emplace(RunFile::create(o.output, o.force, attrs));
+      if (o.force)
+        for (const std::string& f : side_outputs(o.output, c.rpm)) fs::remove(f);
+      // An earlier run's checkpoints would be taken for this one's by a later --resume.
+      fs::remove(ckpt);
+      fs::remove(settle_ckpt);
+      log << "resolved case:\n" << to_toml(c) << scene_text << std::flush;
     }
-    sim.emplace(build_scene(c, std::move(bed)));
-    const std::string scene_text = describe_scene(c, *sim);  // measures a rough wall: once
-    const auto& bi = build_info();
-    Attributes attrs{{"case_toml", to_toml(c)}, {"case_file", o.case_path},
-                     {"git_revision", bi.git_revision}, {"build_type", bi.build_type},
-                     {"compiler", bi.compiler}, {"compiler_flags", bi.compiler_flags},
-                     {"dt", c.dt()}, {"gamma_n", sim->law().gamma()},
-                     {"stable_dt", sim->law().stable_time_step()}, {"radius", c.radius},
-                     {"scene", scene_text},
-                     {"bed", o.bed_in.empty() ? std::string("filled and settled by the run")
-                                              : "read from " + o.bed_in + " (not settled again)"}};
-    // (An existing run file or .partial gets RunFile::create's own advice, --resume among it.)
-    if (!o.force && !fs::exists(o.output) && !fs::exists(o.output + ".partial"))
-      for (const std::string& f : side_outputs(o.output, c.rpm))
-        if (fs::exists(f))
-          throw RunFileError(f + " exists (an earlier run's); refusing to overwrite it (use --force to replace it)");
-    file.emplace(RunFile::create(o.output, o.force, attrs));
-    if (o.force)
-      for (const std::string& f : side_outputs(o.output, c.rpm)) fs::remove(f);
-    log << "resolved case:\n" << to_toml(c) << scene_text << std::flush;
     if (o.bed_in.empty()) {
       log << "settling " << c.settle_time << " s ...\n" << std::flush;
       const auto t0 = Clock::now();
-      settle(*sim, c, [&](double frac) {
-        if (o.progress) std::fprintf(stderr, "\r  settling %3.0f %%", 100 * frac);
-      });
+      auto last_ckpt = t0;
+      settle(
+          *sim, c,
+          [&](double frac) {
+            if (o.progress) std::fprintf(stderr, "\r  settling %3.0f %%", 100 * frac);
+          },
+          [&](const SettlePoint& at) {
+            if (std::chrono::duration<double>(Clock::now() - last_ckpt).count() <= c.checkpoint_wall_seconds) return;
+            write_settle_checkpoint(settle_ckpt, *sim, at);
+            last_ckpt = Clock::now();
+          },
+          settled_from);
       if (o.progress) std::fprintf(stderr, "\r  settled in %.1f s wall\n", std::chrono::duration<double>(Clock::now() - t0).count());
       if (c.trim_to_fill) {
         TrimmedBed t = trim_to_fill(sim->particles(), c);
@@ -314,6 +374,7 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     if (const std::size_t out = count_outside(sim->particles(), outer0); out > 0)
       throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler after settling; nothing to resume from");
     write_checkpoint(ckpt, *sim, st, tracker, traj);
+    fs::remove(settle_ckpt);  // the rotation's checkpoint supersedes it
     if (o.sabotage != RunOptions::Sabotage::none) {
       Particles& p = sim->particles();
       std::size_t i = 0;

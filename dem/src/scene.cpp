@@ -62,7 +62,8 @@ void stop_free_particles(Simulation& sim) {
 }
 }  // namespace
 
-void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress) {
+void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress,
+            const std::function<void(const SettlePoint&)>& at_chunk, SettlePoint from) {
   const double total = c.settle_time;
   ContactParameters soft = c.contact;
   soft.collision_time = 10.0 * c.contact.collision_time;
@@ -77,15 +78,27 @@ void settle(Simulation& sim, const Case& c, const std::function<void(double)>& p
     stages.push_back({tc, tc / ratio, 0.2 * total / ramp});
   }
   stages.push_back({c.contact.collision_time, c.dt(), 0.2 * total});
+  if (from.stage >= stages.size()) throw std::invalid_argument("settle: no stage " + std::to_string(from.stage));
   double done = 0.0;
-  for (const auto& st : stages) {
-    ContactParameters cp = c.contact;
-    cp.collision_time = st.tc;
-    sim.set_contact(cp, st.dt);
-    const auto steps = static_cast<long>(std::ceil(st.seconds / st.dt));
-    for (long k = 0; k < steps; k += 2000) {
+  for (std::uint32_t s = 0; s < stages.size(); ++s) {
+    const Stage& st = stages[s];
+    const auto steps = static_cast<std::uint64_t>(std::ceil(st.seconds / st.dt));
+    if (s < from.stage) {
+      done += st.seconds;
+      continue;
+    }
+    // A stage resumed in its middle has its contact already (the checkpoint holds it): setting it
+    // again would work the forces out once more and change the bits.
+    const std::uint64_t k0 = s == from.stage ? from.step : 0;
+    if (k0 == 0) {
+      ContactParameters cp = c.contact;
+      cp.collision_time = st.tc;
+      sim.set_contact(cp, st.dt);
+    }
+    for (std::uint64_t k = k0; k < steps; k += 2000) {
+      if (at_chunk && k > 0) at_chunk({s, k});
       if (progress) progress((done + static_cast<double>(k) * st.dt) / total);
-      sim.run(static_cast<std::uint64_t>(std::min<long>(2000, steps - k)));
+      sim.run(std::min<std::uint64_t>(2000, steps - k));
     }
     done += st.seconds;
   }

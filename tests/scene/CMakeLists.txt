@@ -8,6 +8,11 @@ add_test(NAME scene_resume_with_new_skin_and_threads
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:tumbler>
           ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume.toml ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-new-skin.toml)
 set_tests_properties(scene_resume_with_new_skin_and_threads PROPERTIES LABELS verify TIMEOUT 600)
+add_test(NAME scene_resume_while_settling
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:tumbler>
+          ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml)
+set_tests_properties(scene_resume_while_settling PROPERTIES LABELS verify TIMEOUT 600
+  ENVIRONMENT KILL_WHILE_SETTLING=1)
 tumbler_gtest(scene_run_test SOURCES scene_run_test.cpp LIBS dem LABEL verify TIMEOUT 900)
 tumbler_gtest(scene_combine_test SOURCES combine_test.cpp LIBS dem LABEL fast TIMEOUT 60)
 # The same tests with the paper's contact (Δt_c = 1e-4 s, Δt = Δt_c/50): the long tier.

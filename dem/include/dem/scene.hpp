@@ -37,7 +37,15 @@ RoughWallStats rough_wall_stats_of(const Case& c, const Simulation& sim);
 // Δt_c/Δt = 20), then Δt_c ramped geometrically down to the case's value over a fifth of it
 // (one jump to full stiffness makes the bed jump), then the rest at the case's Δt_c and Δt.
 // progress(fraction) is called now and then.
-void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress = {});
+// Checkpoints while settling: at_chunk(point) is called between chunks of 2000 steps, inside a
+// stage (point.step > 0); a simulation saved there and loaded again continues with
+// settle(..., from = point) and ends bit for bit where the uninterrupted settle ends.
+struct SettlePoint {
+  std::uint32_t stage = 0;  // 0: the soft stage, 1-5: the ramp, 6: the case's contact
+  std::uint64_t step = 0;   // steps done in it
+};
+void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress = {},
+            const std::function<void(const SettlePoint&)>& at_chunk = {}, SettlePoint from = {});
 
 // particles.trim_to_fill: the loose bed holds kTrimSurplus more solid than packing_fraction
 // gives (bed_counts, filling.hpp); once it has settled, its highest particles are removed, each species in
