@@ -14,6 +14,9 @@ endif()
 
 option(TUMBLER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TUMBLER_TESTS "Build the unit, property and verification tests" ON)
+# The sanitizer preset runs only the fast tier: it need not build benchmarks or the longer tiers'
+# test programs (they cost CI minutes under ASan).
+option(TUMBLER_FAST_TIER_ONLY "Build only what the fast test tier runs" OFF)
 
 # Warnings for our own targets only (imported targets keep their own flags).
 add_library(tumbler_warnings INTERFACE)
@@ -61,4 +64,6 @@ if(TUMBLER_TESTS)
   find_package(rapidcheck REQUIRED)
   add_subdirectory(tests)
 endif()
-add_subdirectory(bench)
+if(NOT TUMBLER_FAST_TIER_ONLY)
+  add_subdirectory(bench)
+endif()

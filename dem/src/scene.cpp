@@ -147,9 +147,15 @@ TrimmedBed trim_to_fill(const Particles& settled, const Case& c) {
   };
   TrimmedBed t;
   t.fill_before = fill_after_removing(0, nullptr);
-  if (!(t.fill_before > c.fill))
-    throw std::runtime_error("trim_to_fill: the settled bed fills " + std::to_string(t.fill_before) +
-                             ", not above the case's fill " + std::to_string(c.fill) + ": nothing to trim");
+  if (!(t.fill_before > c.fill)) {
+    char msg[320];
+    std::snprintf(msg, sizeof msg,
+                  "particles.trim_to_fill: the settled bed fills %.4g, not above tumbler.fill = %.4g, so there is "
+                  "nothing to trim; raise particles.packing_fraction = %.4g (allowed [0.3, 0.74]) so that the "
+                  "counts overfill",
+                  t.fill_before, c.fill, c.packing_fraction);
+    throw std::runtime_error(msg);
+  }
   // The fewest removals that bring the fill to the case's (it falls steadily as the top goes,
   // by 0.001 for one large particle at R = 2.5 cm); never more than half the bed.
   std::size_t lo = 0, hi = order.size() / 2;

@@ -13,11 +13,13 @@ add_test(NAME scene_resume_while_settling
           ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml)
 set_tests_properties(scene_resume_while_settling PROPERTIES LABELS verify TIMEOUT 600
   ENVIRONMENT KILL_WHILE_SETTLING=1)
-tumbler_gtest(scene_run_test SOURCES scene_run_test.cpp LIBS dem LABEL verify TIMEOUT 900)
 tumbler_gtest(scene_combine_test SOURCES combine_test.cpp LIBS dem LABEL fast TIMEOUT 60)
-# The same tests with the paper's contact (Δt_c = 1e-4 s, Δt = Δt_c/50): the long tier.
-tumbler_gtest(scene_run_paper_test SOURCES scene_run_test.cpp LIBS dem LABEL long TIMEOUT 7200)
-target_compile_definitions(scene_run_paper_test PRIVATE TUMBLER_PAPER_TIER)
+if(NOT TUMBLER_FAST_TIER_ONLY)
+  tumbler_gtest(scene_run_test SOURCES scene_run_test.cpp LIBS dem LABEL verify TIMEOUT 900)
+  # The same tests with the paper's contact (Δt_c = 1e-4 s, Δt = Δt_c/50): the long tier.
+  tumbler_gtest(scene_run_paper_test SOURCES scene_run_test.cpp LIBS dem LABEL long TIMEOUT 7200)
+  target_compile_definitions(scene_run_paper_test PRIVATE TUMBLER_PAPER_TIER)
+endif()
 tumbler_gtest(scene_drift_test SOURCES drift_test.cpp LIBS dem LABEL fast TIMEOUT 120)
 tumbler_gtest(scene_drift_window_test SOURCES drift_window_test.cpp LIBS dem LABEL fast TIMEOUT 120)
 tumbler_gtest(scene_trajectory_test SOURCES trajectory_test.cpp LIBS dem LABEL fast TIMEOUT 120)

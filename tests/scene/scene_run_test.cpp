@@ -110,6 +110,21 @@ TEST(TumblerScene, TrimmedBedReachesTheRequestedFill) {
   }
 }
 
+TEST(TumblerScene, TrimmingABedThatDoesNotOverfillNamesThePackingFraction) {
+  auto c = ci_case(dem::WallKind::smooth);
+  c.trim_to_fill = true;
+  c.packing_fraction = 0.3;  // the counts fill about half of the 0.3 asked
+  const auto sim = settled(c);
+  try {
+    dem::trim_to_fill(sim.particles(), c);
+    ADD_FAILURE() << "an underfilled bed was trimmed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("raise particles.packing_fraction = 0.3 (allowed [0.3, 0.74])"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 namespace {
 // Rotates for `seconds` and returns the largest |E − E0 − (W − D)| / W after the first 0.2 s.
 double budget_residual(const dem::Case& c, double seconds) {
