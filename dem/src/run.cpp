@@ -380,7 +380,9 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       std::size_t i = 0;
       while (p.fixed(i)) ++i;
       const Vec3 out = p.position(i) * (1.0 / norm(p.position(i)));
-      p.set_velocity(i, o.sabotage == RunOptions::Sabotage::kick_outward ? out * 1000.0 : Vec3{NAN, 0.0, 0.0});
+      // Outward by 4R in one step, whatever the time step: beyond any wall before it can push back.
+      const double escape = 4.0 * c.radius / c.dt();
+      p.set_velocity(i, o.sabotage == RunOptions::Sabotage::kick_outward ? out * escape : Vec3{NAN, 0.0, 0.0});
       log << "verification: particle " << i << " sabotaged after the first checkpoint\n";
     }
   }

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <filesystem>
 #include <cstdio>
+#include <tuple>
 #include <sstream>
 
 #include "dem/analysis.hpp"
@@ -195,20 +196,24 @@ TEST(TumblerScene, ShortRunFlowsContinuouslyAndSegregatesRadially) {
 
 TEST(TumblerScene, AMonitorStopsTheRunWithADiagnosticAndKeepsTheLastGoodCheckpoint) {
   // Right after the first checkpoint (at the start of rotation) one particle gets a NaN
-  // velocity, or 1000 m/s outward: the monitors must stop the run, name what they saw and the
-  // last good checkpoint, and leave the run file marked unfinished; --resume from that
-  // checkpoint (without the sabotage) then runs to the end.
-  auto c = ci_case(dem::WallKind::smooth);
-  c.settle_time = 0.1;
-  c.duration = 0.2;
-  c.pictures = false;
+  // velocity, or is sent outward 4R in one step: the monitors must stop the run, name what they
+  // saw and the last good checkpoint, and leave the run file marked unfinished; --resume from
+  // that checkpoint (without the sabotage) then runs to the end. The escape is through a rough
+  // wall, which holds nothing beyond its particles: a smooth wall pushes a particle back from
+  // wherever it is (with the paper's contact, a particle sent at 1000 m/s came back before the
+  // next sample and the run ended normally, 2026-12-17).
   const auto dir = std::filesystem::temp_directory_path() / ("tumbler-monitor-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const std::string case_path = (dir / "case.toml").string();
-  std::ofstream(case_path) << dem::to_toml(c);
   using Sabotage = dem::RunOptions::Sabotage;
-  for (const auto& [sabotage, says] : {std::pair{Sabotage::non_finite_velocity, "non-finite"},
-                                       std::pair{Sabotage::kick_outward, "outside the tumbler"}}) {
+  for (const auto& [sabotage, says, wall] :
+       {std::tuple{Sabotage::non_finite_velocity, "non-finite", dem::WallKind::smooth},
+        std::tuple{Sabotage::kick_outward, "outside the tumbler", dem::WallKind::rough}}) {
+    auto c = ci_case(wall);
+    c.settle_time = 0.1;
+    c.duration = 0.2;
+    c.pictures = false;
+    const std::string case_path = (dir / "case.toml").string();
+    std::ofstream(case_path) << dem::to_toml(c);
     dem::RunOptions o;
     o.case_path = case_path;
     o.output = (dir / "run.h5").string();

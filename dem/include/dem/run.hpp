@@ -31,7 +31,8 @@ struct RunOptions {
   double stop_after_wall_seconds = 0;  // > 0: stop (as if killed) after this much wall time
   bool until_settled = false;  // end the run (complete) as soon as the settled test passes
   // Verification only (tests of the monitors): right after the first checkpoint, one particle's
-  // velocity is made NaN, or 1000 m/s outward. Never part of a case.
+  // velocity is made NaN, or so fast outward (4R per step) that it leaves the tumbler in one
+  // step. Never part of a case.
   enum class Sabotage { none, non_finite_velocity, kick_outward };
   Sabotage sabotage = Sabotage::none;
 };
