@@ -71,8 +71,8 @@ void settle(Simulation& sim, const Case& c, const std::function<void(double)>& p
     double tc, dt, seconds;
   };
   std::vector<Stage> stages{{soft.collision_time, soft.collision_time / 20.0, 0.6 * total}};
-  const int ramp = 5;
-  for (int k = 1; k <= ramp; ++k) {
+  const std::uint32_t ramp = kLastSettleStage - 1;
+  for (std::uint32_t k = 1; k <= ramp; ++k) {
     const double tc = soft.collision_time * std::pow(c.contact.collision_time / soft.collision_time, double(k) / ramp);
     const double ratio = 20.0 + (c.dt_ratio - 20.0) * k / ramp;
     stages.push_back({tc, tc / ratio, 0.2 * total / ramp});
@@ -168,12 +168,7 @@ TrimmedBed trim_to_fill(const Particles& settled, const Case& c) {
   return t;
 }
 
-void resettle(Simulation& sim, const Case& c) {
-  sim.set_contact(c.contact, c.dt());
-  const auto steps = static_cast<std::uint64_t>(std::ceil(0.2 * c.settle_time / c.dt()));
-  sim.run(steps);
-  stop_free_particles(sim);
-}
+void resettle(Simulation& sim, const Case& c) { settle(sim, c, {}, {}, {kLastSettleStage, 0}); }
 
 void start_rotation(Simulation& sim, const Case& c) {
   if (c.wall == WallKind::smooth) {

@@ -120,7 +120,9 @@ TEST(Simulation, NearListsKeepAPairThatHoldsAHistoryUntilItsSpringIsDropped) {
     sim.step();
     EXPECT_EQ(sim.contact_count(), 0u);
     EXPECT_EQ(sim.rebuilds(), 1u);  // the pair list is the constructor's: only the near lists changed
-    if (share < 1.0) EXPECT_GT(sim.near_builds(), builds);
+    if (share < 1.0) {
+      EXPECT_GT(sim.near_builds(), builds);
+    }
     lost.push_back(sim.energy_ledger().spring_lost);
   }
   EXPECT_GT(lost[0], 0.0);

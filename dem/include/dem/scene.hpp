@@ -40,6 +40,7 @@ RoughWallStats rough_wall_stats_of(const Case& c, const Simulation& sim);
 // Checkpoints while settling: at_chunk(point) is called between chunks of 2000 steps, inside a
 // stage (point.step > 0); a simulation saved there and loaded again continues with
 // settle(..., from = point) and ends bit for bit where the uninterrupted settle ends.
+inline constexpr std::uint32_t kLastSettleStage = 6;  // the stage at the case's contact
 struct SettlePoint {
   std::uint32_t stage = 0;  // 0: the soft stage, 1-5: the ramp, 6: the case's contact
   std::uint64_t step = 0;   // steps done in it
@@ -60,8 +61,8 @@ struct TrimmedBed {
 };
 // Throws std::runtime_error when the settled bed is below the fill already (nothing to trim).
 TrimmedBed trim_to_fill(const Particles& settled, const Case& c);
-// After trim_to_fill: the trimmed bed settles again at the case's contact for a fifth of
-// settle_s (the last stage of settle()), and is stopped.
+// After trim_to_fill: the trimmed bed settles again through settle()'s last stage (the case's
+// contact, a fifth of settle_s), and is stopped.
 void resettle(Simulation& sim, const Case& c);
 
 // Starts the wall turning at the case's rpm (the smooth sphere's surface velocity, or the rigid
