@@ -24,7 +24,10 @@ bash scripts/study-state.sh restore
 # particle-steps/s beside the study at group nice 0, 1.4e7 at group nice 19). Lower the group.
 echo 19 >/proc/self/autogroup 2>/dev/null || true
 # A private copy of the binary: a rebuild in the work tree never swaps it under a running study.
-cp build/release/app/tumbler out/study/tumbler
+# Renamed into place, so a second study (another STUDY_DIR) can start beside a running one: the
+# running processes keep the old file (a plain cp onto it fails with "Text file busy").
+cp build/release/app/tumbler out/study/tumbler.new
+mv -f out/study/tumbler.new out/study/tumbler
 dir=${STUDY_DIR:-cases/study}   # e.g. cases/paper-study: the paper-scale runs
 cases=("$dir"/$pattern.toml)
 [[ -f ${cases[0]} ]] || { echo "no case matches $dir/$pattern.toml" >&2; exit 1; }
