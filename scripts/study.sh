@@ -25,7 +25,9 @@ bash scripts/study-state.sh restore
 echo 19 >/proc/self/autogroup 2>/dev/null || true
 # A private copy of the binary: a rebuild in the work tree never swaps it under a running study.
 # Renamed into place, so a second study (another STUDY_DIR) can start beside a running one: the
-# running processes keep the old file (a plain cp onto it fails with "Text file busy").
+# running processes keep the old file (a plain cp onto it fails with "Text file busy"); the
+# first study's later chunks run the new copy, as after a restart (each run records the
+# revision that resumed it).
 cp build/release/app/tumbler out/study/tumbler.new
 mv -f out/study/tumbler.new out/study/tumbler
 dir=${STUDY_DIR:-cases/study}   # e.g. cases/paper-study: the paper-scale runs
