@@ -27,7 +27,7 @@ def rows(path):
         early, late = CELL.match(cells[6]), CELL.match(cells[7])
         if not (dem and early and late):
             continue  # not settled, or a window without a prediction
-        yield cells[0], cells[1], float(dem[1]), float(dem[2]), [(float(m[2]), float(m[3])) for m in (early, late)]
+        yield cells[0], float(dem[1]), float(dem[2]), [(float(m[2]), float(m[3])) for m in (early, late)]
 
 
 def main():
@@ -36,17 +36,16 @@ def main():
     out, tables = sys.argv[1], sys.argv[2:]
     runs = {}
     for t in tables:
-        for name, wall, i_dem, e_dem, pred in rows(t):
-            runs[name] = (wall, i_dem, e_dem, pred)
+        for name, i_dem, e_dem, pred in rows(t):
+            runs[name] = (i_dem, e_dem, pred)
     if not runs:
         sys.exit("agreement_plot.py: no settled run in " + " ".join(tables))
     with tempfile.TemporaryDirectory() as tmp:
         data = os.path.join(tmp, "runs.dat")
         with open(data, "w") as f:
-            for k, label in enumerate(("early", "late")):
-                for name, (wall, i_dem, e_dem, pred) in sorted(runs.items()):
-                    smooth = 1 if wall.startswith("smooth") else 0
-                    f.write(f"{i_dem} {pred[k][0]} {e_dem} {pred[k][1]} {smooth} {name}\n")
+            for k in (0, 1):  # early, late: gnuplot's index 0 and 1
+                for name, (i_dem, e_dem, pred) in sorted(runs.items()):
+                    f.write(f"{i_dem} {pred[k][0]} {e_dem} {pred[k][1]} {name}\n")
                 f.write("\n\n")
         script = f"""
 set terminal pngcairo size 800,700 font ',11'
@@ -65,7 +64,7 @@ plot f(x)+0.1 with filledcurves y1=-1 fc rgb '#eeeeee' notitle, \\
 """
         subprocess.run(["gnuplot"], input=script, text=True, check=True)
     os.replace(out + ".tmp.png", out)
-    for name, (wall, i_dem, e_dem, pred) in sorted(runs.items()):
+    for name, (i_dem, e_dem, pred) in sorted(runs.items()):
         print(f"{name}: DEM {i_dem:+.3f} ± {e_dem:.3f}, early {pred[0][0]:+.3f}, late {pred[1][0]:+.3f}")
 
 
