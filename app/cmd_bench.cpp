@@ -46,6 +46,10 @@ void add_bench_command(CLI::App& root) {
   cmd->add_option("--dt-ratio", o->dt_ratio, "tc / dt (0: the shared scene's 50)")->capture_default_str();
   cmd->add_option("--resort", o->resort_every,
                   "steps between spatial re-sorts of the particles (0: never; default: the scenes' setting)");
+  cmd->add_option("--prefetch-from", o->prefetch_from,
+                  "particles from which the pair loop prefetches the far side of the pairs ahead (0: always; "
+                  "default: dem::Simulation::kPrefetchFrom = 20000)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--shuffle", o->shuffle,
                 "shuffle the particles' memory order at the start of rotation (a long run's decayed order)");
   cmd->add_flag("--order-study", o->order_study,

@@ -14,3 +14,7 @@ target_compile_definitions(dem_kernels_bench PRIVATE TUMBLER_SOURCE_DIR="${CMAKE
 # Periodic re-sort: how fast a re-sorted run leaves the unsorted one, against seed-to-seed noise.
 add_executable(resort_divergence resort_divergence.cpp)
 target_link_libraries(resort_divergence PRIVATE dem tumbler_warnings)
+
+# The host's ceiling for two threads in lock step: equal fixed work between barriers.
+add_executable(lockstep_floor lockstep_floor.cpp)
+target_link_libraries(lockstep_floor PRIVATE OpenMP::OpenMP_CXX tumbler_warnings)

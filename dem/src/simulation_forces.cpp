@@ -139,6 +139,10 @@ struct ContactBlock {
       velz[kSize], fn[kSize], ftx[kSize], fty[kSize], ftz[kSize];
 };
 
+// How many near pairs ahead the pair loop prefetches the far side's data (16 and 32: the same
+// within noise at 10^5 particles).
+constexpr std::size_t kPrefetchAhead = 16;
+
 template <TangentialModel Model, bool Plain, bool Energy, bool Observe>
 void Simulation::force_lane(Lane& out) {
   // Each lane accumulates into its own particle-major buffer (6 doubles a particle: one cache
@@ -183,12 +187,23 @@ void Simulation::force_lane(Lane& out) {
   // Only the near list's pairs: the others neither touch nor hold a history (build_near).
   const std::uint32_t* __restrict near = out.near.data();
   const std::size_t n_near = out.near.size();
+  // The near side i streams in order, which the hardware prefetches; the far side j jumps
+  // about within a few slabs of the spatial order, 10 arrays at once, which it does not.
+  const bool prefetch = p_.size() >= prefetch_from_;
   for (std::size_t b0 = 0; b0 < n_near; b0 += ContactBlock::kSize) {
     const std::size_t b1 = std::min(n_near, b0 + ContactBlock::kSize);
     // A: which pairs touch. A pair that has just opened forgets its history (and its spring
     // energy); the test is one rarely taken branch, so touching and not touching pairs mix freely.
     std::size_t n = 0;
     for (std::size_t q = b0; q < b1; ++q) {
+      if (prefetch && q + kPrefetchAhead < n_near) {
+        const std::uint32_t ja = pairs[near[q + kPrefetchAhead]].j;
+        __builtin_prefetch(x + ja); __builtin_prefetch(y + ja); __builtin_prefetch(z + ja);
+        __builtin_prefetch(rad + ja);
+        __builtin_prefetch(vx + ja); __builtin_prefetch(vy + ja); __builtin_prefetch(vz + ja);
+        __builtin_prefetch(wx + ja); __builtin_prefetch(wy + ja); __builtin_prefetch(wz + ja);
+        __builtin_prefetch(F + 6 * static_cast<std::size_t>(ja), 1);
+      }
       const std::uint32_t k = near[q];
       const auto [i, j] = pairs[k];
       const Vec3 d{x[i] - x[j], y[i] - y[j], z[i] - z[j]};

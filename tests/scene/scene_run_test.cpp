@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <unistd.h>
 #include <fstream>
 #include <filesystem>
@@ -254,6 +255,22 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalOnOneAndTwoThreads) {
     ends.push_back(sim.particles());
   }
   EXPECT_TRUE(same_state(ends[0], ends[1]));
+}
+
+TEST(TumblerScene, TrajectoryIsBitIdenticalWithAndWithoutPrefetch) {
+  // The pair loop's prefetch of the pairs ahead (from Simulation::kPrefetchFrom particles on)
+  // only warms the caches: it must leave every bit as it was, on both walls.
+  for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
+    auto c = ci_case(wall);
+    std::vector<dem::Particles> ends;
+    for (std::size_t from : {std::size_t{0}, SIZE_MAX}) {
+      auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
+      sim.set_prefetch_from(from);
+      sim.run(3000);
+      ends.push_back(sim.particles());
+    }
+    EXPECT_TRUE(same_state(ends[0], ends[1])) << (wall == dem::WallKind::smooth ? "smooth" : "rough");
+  }
 }
 
 TEST(TumblerScene, TrajectoryIsBitIdenticalForAnySkin) {

@@ -55,6 +55,7 @@ struct BenchOptions {
   double collision_time = 0.0;   // Δt_c [s]; 0: the shared scene's 1e-4 s
   double dt_ratio = 0.0;         // Δt_c / Δt; 0: the shared scene's 50
   long long resort_every = -1;   // steps between spatial re-sorts; < 0: the scenes' default
+  long long prefetch_from = -1;  // particles from which the pair loop prefetches; < 0: the default
   bool shuffle = false;          // shuffle the free particles' memory order at the start of
                                  // rotation (the order a long run decays to)
   bool order_study = false;      // after the warm-up: cost as built, shuffled, re-sorted (log)

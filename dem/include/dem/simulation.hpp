@@ -103,6 +103,11 @@ class Simulation {
   // thread count): a resumed run may take new values. A new skin rebuilds the list now.
   void set_cost_settings(double skin, int threads);
   void set_near_skin_share(double share);
+  // From this many particles on, the pair loop prefetches the far side of the pairs ahead: the
+  // bed has left the caches and the gathers wait on memory (docs/performance.md, session 10).
+  // Changes no bit; not saved in checkpoints (a loaded run takes the default).
+  static constexpr std::size_t kPrefetchFrom = 20000;
+  void set_prefetch_from(std::size_t particles) { prefetch_from_ = particles; }
   const EnergyLedger& energy_ledger() const { return ledger_; }
   void set_timing(bool on) { timing_ = on; }
   const StepTimers& timers() const { return timers_; }
@@ -230,6 +235,7 @@ class Simulation {
     bool near_valid = false;                         // false: build near before the next forces
   };
   std::vector<Lane> lanes_;
+  std::size_t prefetch_from_ = kPrefetchFrom;
   // The lanes' buffers are +0 between steps: the reduction zeroes what it has read, so no lane
   // clears its buffer before it adds (false after a run that threw part-way).
   bool lane_buffers_clean_ = true;
