@@ -373,9 +373,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   Simulation sim = build_scene(c, std::move(bed));
   if (o.resort_every >= 0) sim.set_resort_every(static_cast<std::uint64_t>(o.resort_every));
   if (o.near_share > 0.0) sim.set_near_skin_share(o.near_share);
-  const auto prefetch_from =
-      o.prefetch_from >= 0 ? static_cast<std::size_t>(o.prefetch_from) : Simulation::kPrefetchFrom;
-  sim.set_prefetch_from(prefetch_from);
+  if (o.prefetch_from >= 0) sim.set_prefetch_from(static_cast<std::size_t>(o.prefetch_from));
   // A bed read from a file is in its writer's order (LAMMPS's, or ids): measured in that order,
   // the first steps until a re-sort would cost what no run of ours costs (runs re-sort).
   const bool bed_from_file = o.scene == "scaled-smooth" || o.scene == "scaled-rough" || !o.bed_in.empty();
@@ -406,7 +404,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   }
   desc += fmt("; contact tc = %.3g s, dt = tc/%.3g", c.contact.collision_time, c.dt_ratio);
   desc += "; re-sort every " + std::to_string(sim.settings().resort_every) + " steps";
-  desc += sim.particles().size() >= prefetch_from ? "; pair loop prefetches" : "; no prefetch";
+  desc += sim.prefetches() ? "; pair loop prefetches" : "; no prefetch";
   const Particles& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i) (p.fixed(i) ? r.fixed : r.particles) += 1;
 

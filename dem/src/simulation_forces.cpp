@@ -189,7 +189,7 @@ void Simulation::force_lane(Lane& out) {
   const std::size_t n_near = out.near.size();
   // The near side i streams in order, which the hardware prefetches; the far side j jumps
   // about within a few slabs of the spatial order, 10 arrays at once, which it does not.
-  const bool prefetch = p_.size() >= prefetch_from_;
+  const bool prefetch = prefetches();
   for (std::size_t b0 = 0; b0 < n_near; b0 += ContactBlock::kSize) {
     const std::size_t b1 = std::min(n_near, b0 + ContactBlock::kSize);
     // A: which pairs touch. A pair that has just opened forgets its history (and its spring

@@ -108,6 +108,7 @@ class Simulation {
   // Changes no bit; not saved in checkpoints (a loaded run takes the default).
   static constexpr std::size_t kPrefetchFrom = 20000;
   void set_prefetch_from(std::size_t particles) { prefetch_from_ = particles; }
+  bool prefetches() const { return p_.size() >= prefetch_from_; }
   const EnergyLedger& energy_ledger() const { return ledger_; }
   void set_timing(bool on) { timing_ = on; }
   const StepTimers& timers() const { return timers_; }
