@@ -41,7 +41,7 @@ l3_cache=${L3:-$(cache 3)}
 echo "cachegrind caches: L2 ${l2_cache%,*} B ${l2_cache#*,}-way (as its D1), L3 ${l3_cache%,*} B ${l3_cache#*,}-way (as its LL)"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-count() {  # count R STEPS: prints "Ir D1mr+D1mw DLmr+DLmw rebuilds particles contacts pairs"
+count() {  # count R STEPS: prints "Ir D1mr+D1mw DLmr+DLmw rebuilds particles contacts"
   valgrind --tool=cachegrind --cache-sim=yes --I1=32768,8,64 --D1="$l2_cache,64" --LL="$l3_cache,64" \
     --cachegrind-out-file="$work/cg.out" --log-file="$work/vg.log" \
     "$tumbler" bench --scene loose --radius "$1" --bed "$beds/bed-$1.txt" --collision-time 2e-4 --dt-ratio 10 \
@@ -54,7 +54,7 @@ count() {  # count R STEPS: prints "Ir D1mr+D1mw DLmr+DLmw rebuilds particles co
 import json, sys
 r = json.load(open(sys.argv[1]))
 Ir, I1mr, ILmr, Dr, D1mr, DLmr, Dw, D1mw, DLmw = map(int, sys.argv[2].split())
-print(Ir, D1mr + D1mw, DLmr + DLmw, r["rebuilds"], r["particles"], r["contacts"], r["neighbour_pairs"])
+print(Ir, D1mr + D1mw, DLmr + DLmw, r["rebuilds"], r["particles"], r["contacts"])
 EOF
 }
 printf "%6s %8s %10s %12s %12s %12s %10s %9s\n" R N contacts/N "instr/pstep" "L2miss/pstep" "L3miss/pstep" rebuilds steps
@@ -62,8 +62,8 @@ for R in "${radii[@]}"; do
   [[ -f $beds/bed-$R.txt ]] || { echo "no bed $beds/bed-$R.txt: settle it with scripts/bench-scaling.sh (BEDS=...)" >&2; exit 1; }
   first=$(count "$R" "$lo")
   second=$(count "$R" "$hi")
-  read -r i1 m1 l1 rb1 n _ _ <<< "$first"
-  read -r i2 m2 l2 rb2 _ c2 _ <<< "$second"
+  read -r i1 m1 l1 rb1 n _ <<< "$first"
+  read -r i2 m2 l2 rb2 _ c2 <<< "$second"
   python3 -c '
 import sys
 R, n, c, i1, i2, m1, m2, l1, l2, rb1, rb2, lo, hi = sys.argv[1:]
