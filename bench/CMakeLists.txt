@@ -18,3 +18,7 @@ target_link_libraries(resort_divergence PRIVATE dem tumbler_warnings)
 # The host's ceiling for two threads in lock step: equal fixed work between barriers.
 add_executable(lockstep_floor lockstep_floor.cpp)
 target_link_libraries(lockstep_floor PRIVATE OpenMP::OpenMP_CXX tumbler_warnings)
+
+# Two cores or two hyperthreads of one: throughput-bound against latency-bound work side by side.
+add_executable(core_probe core_probe.cpp)
+target_link_libraries(core_probe PRIVATE OpenMP::OpenMP_CXX tumbler_warnings)
