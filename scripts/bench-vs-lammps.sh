@@ -3,8 +3,10 @@
 # `tumbler bench --scene scaled-smooth` and LAMMPS's bench.in (pair granular + wall/gran/region)
 # and bench_hh.in (gran/hooke/history), from the same settled bed, back to back and alternating,
 # ROUNDS times each, on 1 thread / 1 rank and 2 threads / 2 MPI ranks. Prints every measurement,
-# the medians and the ratios of medians (ours / LAMMPS). Ours also runs without the energy
-# ledger (`--no-energy`), the work LAMMPS does: its decks keep no dissipation ledger.
+# the medians and the ratios of medians (ours / LAMMPS), and the ratio within each round with
+# its median: the two codes of one round run minutes apart, so the host's drift over the session
+# cancels there. Ours also runs without the energy ledger (`--no-energy`), the work LAMMPS does:
+# its decks keep no dissipation ledger.
 #
 # Hold the build lock for the whole session so that nothing else runs beside it:
 #   flock /tmp/tumbler-build.lock bash scripts/bench-vs-lammps.sh [--rounds 5] [--steps 10000]
@@ -89,6 +91,11 @@ for t in ts:
     for code, name in (('tumbler', 'tumbler'), ('noledger', 'no ledger')):
         a = med[(t, code)]
         print(f"{t:>13} {a:>11.4g} {b:>11.4g} {c:>11.4g} {a/b:>9.3f} {a/c:>8.3f} {1e9*t/a:>10.1f}  {name}")
+print("# ratio within each round, ours / LAMMPS granular, and its median")
+for t in ts:
+    for code, name in (('tumbler', 'tumbler'), ('noledger', 'no ledger')):
+        r = [a / b for a, b in zip(v[(t, code)], v[(t, 'granular')])]
+        print(f"{t:>13} {' '.join(f'{x:.2f}' for x in r)}  median {st.median(r):.3f}  {name}")
 if 1 in ts and 2 in ts:
     for code, name in (('tumbler', 'tumbler'), ('noledger', 'tumbler without the energy ledger'),
                        ('granular', 'LAMMPS granular'), ('hh', 'LAMMPS hooke/history')):
