@@ -15,6 +15,7 @@ add_library(dem
   src/combine.cpp
   src/drift.cpp
   src/bench.cpp
+  src/median_interval.cpp
   src/lammps_dump.cpp
   src/observables.cpp
   src/compare_lammps.cpp

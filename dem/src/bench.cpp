@@ -19,6 +19,7 @@
 #include "dem/case.hpp"
 #include "dem/cell_list.hpp"
 #include "dem/filling.hpp"
+#include "dem/median_interval.hpp"
 #include "dem/provenance.hpp"
 #include "dem/rough_wall.hpp"
 #include "dem/scene.hpp"
@@ -281,8 +282,11 @@ void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std
         << std::flush;
   }
   const auto [lo, hi] = std::minmax_element(eff.begin(), eff.end());
+  const MedianInterval ci = median_interval(eff);
   log << fmt("bench: thread study: efficiency median %.3f (min %.3f, max %.3f)", median_of(eff), *lo, *hi)
       << fmt(" over %.0f rounds; ", static_cast<double>(eff.size()))
+      << (ci.valid ? fmt("%.0f %% interval for the median %.3f-%.3f; ", 100 * ci.confidence, ci.lo, ci.hi)
+                   : std::string("too few rounds for a 95 % interval of the median (6 or more); "))
       << fmt("median waiting %.1f %% (thread 0 %.1f %%), median work inflation %.3f\n", 100 * median_of(waiting),
              100 * median_of(waiting0), median_of(inflation));
   log << "bench: thread study ends\n" << std::flush;
