@@ -208,6 +208,11 @@ std::string fmt_time(double s) {
 }  // namespace
 
 RunSummary run_case(const RunOptions& o, std::ostream& log) {
+  const auto run_start = Clock::now();  // --stop-after counts from here, the settle included
+  const auto stop_due = [&] {
+    return o.stop_after_wall_seconds > 0 &&
+           std::chrono::duration<double>(Clock::now() - run_start).count() > o.stop_after_wall_seconds;
+  };
   const Case c = load_case(o.case_path);
   const std::string ckpt = o.output + ".ckpt";
   const double h = 1.0 / c.dt_ratio;
@@ -320,17 +325,29 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       log << "settling " << c.settle_time << " s ...\n" << std::flush;
       const auto t0 = Clock::now();
       auto last_ckpt = t0;
-      settle(
+      SettlePoint stopped_at;
+      const bool settled = settle(
           *sim, c,
           [&](double frac) {
             if (o.progress) std::fprintf(stderr, "\r  settling %3.0f %%", 100 * frac);
           },
           [&](const SettlePoint& at) {
-            if (std::chrono::duration<double>(Clock::now() - last_ckpt).count() <= c.checkpoint_wall_seconds) return;
-            write_settle_checkpoint(settle_ckpt, *sim, at);
-            last_ckpt = Clock::now();
+            const bool stop = stop_due();
+            if (stop || std::chrono::duration<double>(Clock::now() - last_ckpt).count() > c.checkpoint_wall_seconds) {
+              write_settle_checkpoint(settle_ckpt, *sim, at);
+              last_ckpt = Clock::now();
+            }
+            if (stop) stopped_at = at;
+            return !stop;
           },
           settled_from);
+      if (!settled) {
+        if (o.progress) std::fprintf(stderr, "\n");
+        log << "stopped after " << std::chrono::duration<double>(Clock::now() - run_start).count()
+            << " s wall while settling (stage " << stopped_at.stage << ", step " << stopped_at.step
+            << "); resume with --resume\n";
+        return sum;  // RunFile closes as .partial (complete = 0)
+      }
       if (o.progress) std::fprintf(stderr, "\r  settled in %.1f s wall\n", std::chrono::duration<double>(Clock::now() - t0).count());
       if (c.trim_to_fill) {
         TrimmedBed t = trim_to_fill(sim->particles(), c);
@@ -515,14 +532,31 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       write_checkpoint(ckpt, S, st, tracker, traj);
       last_ckpt = now;
     }
-    if (o.stop_after_wall_seconds > 0 &&
-        std::chrono::duration<double>(now - wall0).count() > o.stop_after_wall_seconds) {
+    if (stop_due()) {
       stopped_early = true;
       break;
     }
   }
   if (o.progress) std::fprintf(stderr, "\n");
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  // Stopped: the state for --resume, and no summary (it may come before the first sample).
+  if (stopped_early) {
+    if (!st.series.empty()) file->write_series(st.series);
+    check_state();
+    file->flush();
+    write_checkpoint(ckpt, S, st, tracker, traj);
+    // The drift windows so far, as CSV: a closed window's table (the early one, once its last
+    // passes have ended) is final, so a prediction from it can be made, and recorded, before the
+    // run ends (docs/agreement.md). The finished run rewrites them.
+    if (tracker.windows_recorded())
+      for (std::size_t w = 0; w < tracker.windows().size(); ++w)
+        if (const DriftColumns d = tracker.window_table(w); !d.x_m.empty())
+          write_drift_csv(base_of(o.output) + "_" + tracker.windows()[w].name + ".csv", d);
+    log << "stopped after " << wall_s << " s wall at t = " << tk(S.steps() - st.rotation_step0)
+        << " s; resume with --resume\n";
+    return sum;  // RunFile closes as .partial (complete = 0)
+  }
 
   // --- summary ----------------------------------------------------------------------------
   const auto& s = st.series;
@@ -574,20 +608,6 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
   else sum.pattern = "none";
 
   file->write_series(st.series);
-  if (stopped_early) {
-    check_state();
-    file->flush();
-    write_checkpoint(ckpt, S, st, tracker, traj);
-    // The drift windows so far, as CSV: a closed window's table (the early one, once its last
-    // passes have ended) is final, so a prediction from it can be made, and recorded, before the
-    // run ends (docs/agreement.md). The finished run rewrites them.
-    if (tracker.windows_recorded())
-      for (std::size_t w = 0; w < tracker.windows().size(); ++w)
-        if (const DriftColumns d = tracker.window_table(w); !d.x_m.empty())
-          write_drift_csv(base_of(o.output) + "_" + tracker.windows()[w].name + ".csv", d);
-    log << "stopped after " << wall_s << " s wall at t = " << sum.simulated << " s; resume with --resume\n";
-    return sum;  // RunFile closes as .partial (complete = 0)
-  }
   const Attributes result{{"I_inf", sum.settled.i_inf}, {"I_inf_error", sum.settled.i_inf_error},
                           {"I_fluctuation", sum.settled.fluctuation}, {"settled", std::int64_t(sum.settled.settled)},
                           {"pattern", sum.pattern}, {"angle_of_repose_deg", sum.angle_of_repose},

@@ -62,8 +62,8 @@ void stop_free_particles(Simulation& sim) {
 }
 }  // namespace
 
-void settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress,
-            const std::function<void(const SettlePoint&)>& at_chunk, SettlePoint from) {
+bool settle(Simulation& sim, const Case& c, const std::function<void(double)>& progress,
+            const std::function<bool(const SettlePoint&)>& at_chunk, SettlePoint from) {
   const double total = c.settle_time;
   ContactParameters soft = c.contact;
   soft.collision_time = 10.0 * c.contact.collision_time;
@@ -96,7 +96,7 @@ void settle(Simulation& sim, const Case& c, const std::function<void(double)>& p
       sim.set_contact(cp, st.dt);
     }
     for (std::uint64_t k = k0; k < steps; k += 2000) {
-      if (at_chunk && k > 0) at_chunk({s, k});
+      if (at_chunk && k > k0 && !at_chunk({s, k})) return false;
       if (progress) progress((done + static_cast<double>(k) * st.dt) / total);
       sim.run(std::min<std::uint64_t>(2000, steps - k));
     }
@@ -104,6 +104,7 @@ void settle(Simulation& sim, const Case& c, const std::function<void(double)>& p
   }
   stop_free_particles(sim);  // so that rotation starts from rest
   sim.set_contact(c.contact, c.dt());
+  return true;
 }
 
 namespace {

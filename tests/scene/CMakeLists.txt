@@ -13,6 +13,14 @@ add_test(NAME scene_resume_while_settling
           ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml)
 set_tests_properties(scene_resume_while_settling PROPERTIES LABELS verify TIMEOUT 600
   ENVIRONMENT KILL_WHILE_SETTLING=1)
+# --stop-after 1 s as a study uses it, and 1e-4 s: a stop at every chunk point of the settle and
+# of the rotation, the first one before the rotation's first sample.
+foreach(stop 1 0.0001)
+  add_test(NAME scene_stop_after_${stop}_and_resume
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stop_after_resume.sh $<TARGET_FILE:tumbler>
+            ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml ${stop})
+  set_tests_properties(scene_stop_after_${stop}_and_resume PROPERTIES LABELS verify TIMEOUT 900)
+endforeach()
 tumbler_gtest(scene_combine_test SOURCES combine_test.cpp LIBS dem LABEL fast TIMEOUT 60)
 if(NOT TUMBLER_FAST_TIER_ONLY)
   tumbler_gtest(scene_run_test SOURCES scene_run_test.cpp LIBS dem LABEL verify TIMEOUT 900)

@@ -28,7 +28,9 @@ struct RunOptions {
   bool pictures = true;
   bool progress = true;        // progress line on stderr: t, I, particle-steps/s, ETA
   double progress_seconds = 2.0;  // wall time between two progress lines
-  double stop_after_wall_seconds = 0;  // > 0: stop (as if killed) after this much wall time
+  // > 0: stop (as if killed, with a checkpoint) once this much wall time has passed since the
+  // call, at the next step of the rotation, or while settling at the next 2000-step chunk.
+  double stop_after_wall_seconds = 0;
   bool until_settled = false;  // end the run (complete) as soon as the settled test passes
   // Verification only (tests of the monitors): right after the first checkpoint, one particle's
   // velocity is made NaN, or so fast outward (4R per step) that it leaves the tumbler in one
