@@ -553,8 +553,8 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       for (std::size_t w = 0; w < tracker.windows().size(); ++w)
         if (const DriftColumns d = tracker.window_table(w); !d.x_m.empty())
           write_drift_csv(base_of(o.output) + "_" + tracker.windows()[w].name + ".csv", d);
-    log << "stopped after " << wall_s << " s wall at t = " << tk(S.steps() - st.rotation_step0)
-        << " s; resume with --resume\n";
+    log << "stopped after " << std::chrono::duration<double>(Clock::now() - run_start).count()
+        << " s wall at t = " << tk(S.steps() - st.rotation_step0) << " s; resume with --resume\n";
     return sum;  // RunFile closes as .partial (complete = 0)
   }
 

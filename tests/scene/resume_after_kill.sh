@@ -55,13 +55,4 @@ h5dump -a /resumed_by "$work/a.h5" > /dev/null 2>&1 && { echo "FAIL: an uninterr
 if [ "$resume_case" != "$case" ]; then
   grep -q "resuming with skin" "$work/b2.log" || { echo "FAIL: the resumed run did not take the new skin"; cat "$work/b2.log"; exit 1; }
 fi
-# The drift tables and averaged trajectories are checked too where the run wrote them.
-groups=(/series /snapshots /profiles)
-for g in /drift /drift_early /drift_late /trajectories /trajectory_starts; do
-  h5ls "$work/a.h5/${g#/}" > /dev/null 2>&1 && groups+=("$g")
-done
-for group in "${groups[@]}"; do
-  h5diff "$work/a.h5" "$work/b.h5" "$group" "$group" > "$work/diff.txt" 2>&1 || {
-    echo "FAIL: $group differs between the uninterrupted and the resumed run"; head -20 "$work/diff.txt"; exit 1; }
-done
-echo "resumed run is bit-identical to the uninterrupted one (${groups[*]})"
+bash "$(dirname "$0")/same_run.sh" "$work/a.h5" "$work/b.h5" "resumed run"

@@ -39,12 +39,4 @@ echo "completed after $n runs: $settling stopped while settling, $rotating while
 ((settling > 0)) || { echo "FAIL: --stop-after $stop never stopped the settle"; exit 1; }
 ((rotating > 0)) || { echo "FAIL: --stop-after $stop never stopped the rotation"; exit 1; }
 h5dump -a /complete "$work/b.h5" | grep -q "(0): 1" || { echo "FAIL: resumed file not complete"; exit 1; }
-groups=(/series /snapshots /profiles)
-for g in /drift /drift_early /drift_late /trajectories /trajectory_starts; do
-  h5ls "$work/a.h5/${g#/}" > /dev/null 2>&1 && groups+=("$g")
-done
-for group in "${groups[@]}"; do
-  h5diff "$work/a.h5" "$work/b.h5" "$group" "$group" > "$work/diff.txt" 2>&1 || {
-    echo "FAIL: $group differs between the uninterrupted and the stopped-and-resumed run"; head -20 "$work/diff.txt"; exit 1; }
-done
-echo "stopped-and-resumed run is bit-identical to the uninterrupted one (${groups[*]})"
+bash "$(dirname "$0")/same_run.sh" "$work/a.h5" "$work/b.h5" "stopped-and-resumed run"

@@ -38,10 +38,11 @@ RoughWallStats rough_wall_stats_of(const Case& c, const Simulation& sim);
 // (one jump to full stiffness makes the bed jump), then the rest at the case's Δt_c and Δt.
 // progress(fraction) is called now and then.
 // Checkpoints while settling: at_chunk(point) is called between chunks of 2000 steps, inside a
-// stage (point.step > 0) and after at least one chunk of this call; a simulation saved there and loaded again continues with
-// settle(..., from = point) and ends bit for bit where the uninterrupted settle ends. at_chunk
-// returns false to stop there (a run's --stop-after): settle() then returns false, the
-// simulation left at that point. It returns true once the bed has settled.
+// stage (point.step > 0) and after at least one chunk of this call; a simulation saved there
+// and loaded again continues with settle(..., from = point) and ends bit for bit where the
+// uninterrupted settle ends. at_chunk returns false to stop there (a run's --stop-after):
+// settle() then returns false, the simulation left at that point. It returns true once the bed
+// has settled.
 inline constexpr std::uint32_t kLastSettleStage = 6;  // the stage at the case's contact
 struct SettlePoint {
   std::uint32_t stage = 0;  // 0: the soft stage, 1-5: the ramp, 6: the case's contact
