@@ -209,10 +209,8 @@ std::string fmt_time(double s) {
 
 RunSummary run_case(const RunOptions& o, std::ostream& log) {
   const auto run_start = Clock::now();  // --stop-after counts from here, the settle included
-  const auto stop_due = [&] {
-    return o.stop_after_wall_seconds > 0 &&
-           std::chrono::duration<double>(Clock::now() - run_start).count() > o.stop_after_wall_seconds;
-  };
+  const auto since_start = [&] { return std::chrono::duration<double>(Clock::now() - run_start).count(); };
+  const auto stop_due = [&] { return o.stop_after_wall_seconds > 0 && since_start() > o.stop_after_wall_seconds; };
   const Case c = load_case(o.case_path);
   const std::string ckpt = o.output + ".ckpt";
   const double h = 1.0 / c.dt_ratio;
@@ -343,9 +341,8 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
           settled_from);
       if (!settled) {
         if (o.progress) std::fprintf(stderr, "\n");
-        log << "stopped after " << std::chrono::duration<double>(Clock::now() - run_start).count()
-            << " s wall while settling (stage " << stopped_at.stage << ", step " << stopped_at.step
-            << "); resume with --resume\n";
+        log << "stopped after " << since_start() << " s wall while settling (stage " << stopped_at.stage
+            << ", step " << stopped_at.step << "); resume with --resume\n";
         return sum;  // RunFile closes as .partial (complete = 0)
       }
       if (o.progress) std::fprintf(stderr, "\r  settled in %.1f s wall\n", std::chrono::duration<double>(Clock::now() - t0).count());
@@ -538,7 +535,6 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
     }
   }
   if (o.progress) std::fprintf(stderr, "\n");
-  const double wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   // Stopped: the state for --resume, and no summary (it may come before the first sample).
   if (stopped_early) {
@@ -553,12 +549,13 @@ RunSummary run_case(const RunOptions& o, std::ostream& log) {
       for (std::size_t w = 0; w < tracker.windows().size(); ++w)
         if (const DriftColumns d = tracker.window_table(w); !d.x_m.empty())
           write_drift_csv(base_of(o.output) + "_" + tracker.windows()[w].name + ".csv", d);
-    log << "stopped after " << std::chrono::duration<double>(Clock::now() - run_start).count()
-        << " s wall at t = " << tk(S.steps() - st.rotation_step0) << " s; resume with --resume\n";
+    log << "stopped after " << since_start() << " s wall at t = " << tk(S.steps() - st.rotation_step0)
+        << " s; resume with --resume\n";
     return sum;  // RunFile closes as .partial (complete = 0)
   }
 
   // --- summary ----------------------------------------------------------------------------
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   const auto& s = st.series;
   const auto& t = s.at("time");
   for (std::size_t i = 0; i < S.particles().size(); ++i) {
