@@ -526,13 +526,9 @@ void Simulation::build_near(int l) {
   }
   lane.near.resize(m);
   lane.near_valid = true;
-  // Lane 0 records where everything was: both lanes build at the same step (one decision for all).
-  if (l == 0) {
-    ++near_builds_;
-    x1_ = p_.x;
-    y1_ = p_.y;
-    z1_ = p_.z;
-  }
+  // Both lanes build at the same step (one decision for all); the caller records where every
+  // particle was then (x1_), each thread for its own particles in run_steps.
+  if (l == 0) ++near_builds_;
 }
 
 void Simulation::run_lane(int l, bool diagnostics, bool new_near) {
@@ -581,6 +577,9 @@ void Simulation::compute_forces() {
   prepare_lanes();
   // Callers may have moved particles since the last step (tests place them by hand): new near
   // lists, so that the forces see every pair the pair list holds.
+  x1_ = p_.x;
+  y1_ = p_.y;
+  z1_ = p_.z;
   for (int l = 0; l < kLanes; ++l) run_lane(l, true, true);
   reduce_forces(0, n);
   finish_lanes();
