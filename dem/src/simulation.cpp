@@ -615,6 +615,54 @@ int Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, double
   return (moved ? kMovedSkin : 0) | (near ? kMovedNear : 0);
 }
 
+int Simulation::kick_kick_drift(std::size_t b, std::size_t e, double h, double dt, double limit2,
+                                double near_limit2) {
+  // half_kick_free twice (the end of one step, the start of the next) and drift's free loop, in
+  // one pass over free particles: the same operations per particle in the same order, so the
+  // same bits, with the velocities and forces read once instead of three times.
+  double* __restrict x = p_.x.data();
+  double* __restrict y = p_.y.data();
+  double* __restrict z = p_.z.data();
+  double* __restrict vx = p_.vx.data();
+  double* __restrict vy = p_.vy.data();
+  double* __restrict vz = p_.vz.data();
+  double* __restrict wx = p_.wx.data();
+  double* __restrict wy = p_.wy.data();
+  double* __restrict wz = p_.wz.data();
+  const double* __restrict fx = p_.fx.data();
+  const double* __restrict fy = p_.fy.data();
+  const double* __restrict fz = p_.fz.data();
+  const double* __restrict tx = p_.tx.data();
+  const double* __restrict ty = p_.ty.data();
+  const double* __restrict tz = p_.tz.data();
+  const double* __restrict inv_m = p_.inv_mass.data();
+  const double* __restrict inv_i = p_.inv_inertia.data();
+  const double* __restrict x0 = x0_.data();
+  const double* __restrict y0 = y0_.data();
+  const double* __restrict z0 = z0_.data();
+  const double* __restrict x1 = x1_.data();
+  const double* __restrict y1 = y1_.data();
+  const double* __restrict z1 = z1_.data();
+  const double gx = s_.gravity.x, gy = s_.gravity.y, gz = s_.gravity.z;
+  int moved = 0, near = 0;
+#pragma GCC ivdep
+  for (std::size_t i = b; i < e; ++i) {
+    const double im = inv_m[i], ii = inv_i[i];
+    const double ax = h * (fx[i] * im + gx), ay = h * (fy[i] * im + gy), az = h * (fz[i] * im + gz);
+    const double bx = h * tx[i] * ii, by = h * ty[i] * ii, bz = h * tz[i] * ii;
+    const double ux = vx[i] + ax + ax, uy = vy[i] + ay + ay, uz = vz[i] + az + az;  // (v + a) + a
+    vx[i] = ux; vy[i] = uy; vz[i] = uz;
+    wx[i] = wx[i] + bx + bx; wy[i] = wy[i] + by + by; wz[i] = wz[i] + bz + bz;
+    const double px = x[i] + dt * ux, py = y[i] + dt * uy, pz = z[i] + dt * uz;
+    x[i] = px; y[i] = py; z[i] = pz;
+    const double dx = px - x0[i], dy = py - y0[i], dz = pz - z0[i];
+    moved |= dx * dx + dy * dy + dz * dz > limit2;
+    const double ex = px - x1[i], ey = py - y1[i], ez = pz - z1[i];
+    near |= ex * ex + ey * ey + ez * ez > near_limit2;
+  }
+  return (moved ? kMovedSkin : 0) | (near ? kMovedNear : 0);
+}
+
 int Simulation::integrate(std::size_t b, std::size_t e, bool finish, bool start, double h,
                           double dt, double fc, double fs, double limit2, double near_limit2) {
   // In chunks that stay in L1: [reduce the lanes' forces, half kick] ends a step, [half kick,
@@ -626,10 +674,12 @@ int Simulation::integrate(std::size_t b, std::size_t e, bool finish, bool start,
     const std::size_t c1 = std::min(e, c0 + kChunk);
     const bool fixed_here = any_fixed(p_, c0, c1);
     const auto kick = fixed_here ? half_kick_mixed : half_kick_free;
-    if (finish) {
-      reduce_forces(c0, c1);
-      kick(p_, c0, c1, h, g);
+    if (finish) reduce_forces(c0, c1);
+    if (finish && start && !fixed_here && fused_integration_) {
+      moved |= kick_kick_drift(c0, c1, h, dt, limit2, near_limit2);
+      continue;
     }
+    if (finish) kick(p_, c0, c1, h, g);
     if (start) {
       kick(p_, c0, c1, h, g);
       moved |= drift(c0, c1, dt, fc, fs, limit2, near_limit2, fixed_here);

@@ -273,6 +273,23 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalWithAndWithoutPrefetch) {
   }
 }
 
+TEST(TumblerScene, TrajectoryIsBitIdenticalWithAndWithoutTheFusedIntegration) {
+  // The fused pass (both half kicks and the drift in one loop) must do per particle what the
+  // separate loops do, in the same order, on both walls (the rough wall's chunks holding wall
+  // particles take the separate loops either way).
+  for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
+    auto c = ci_case(wall);
+    std::vector<dem::Particles> ends;
+    for (bool fused : {true, false}) {
+      auto sim = dem::build_scene(c, dem::fill_loose_bed(c, 5));
+      sim.set_fused_integration(fused);
+      sim.run(3000);
+      ends.push_back(sim.particles());
+    }
+    EXPECT_TRUE(same_state(ends[0], ends[1])) << (wall == dem::WallKind::smooth ? "smooth" : "rough");
+  }
+}
+
 TEST(TumblerScene, TrajectoryIsBitIdenticalForAnySkin) {
   // The skin changes only which non-touching pairs are listed and when the list is rebuilt; the
   // lanes split the particles, not the list, so no floating-point sum may change (a split at

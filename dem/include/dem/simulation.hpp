@@ -109,6 +109,9 @@ class Simulation {
   static constexpr std::size_t kPrefetchFrom = 20000;
   void set_prefetch_from(std::size_t particles) { prefetch_from_ = particles; }
   bool prefetches() const { return p_.size() >= prefetch_from_; }
+  // Off: the step's end and the next step's start run as separate kick, kick and drift loops
+  // instead of one fused pass (kick_kick_drift). Changes no bit; for testing that.
+  void set_fused_integration(bool on) { fused_integration_ = on; }
   const EnergyLedger& energy_ledger() const { return ledger_; }
   void set_timing(bool on) { timing_ = on; }
   const StepTimers& timers() const { return timers_; }
@@ -204,6 +207,10 @@ class Simulation {
             double near_limit2, bool fixed_here);
   // finish: reduce the lanes' forces and half kick (the end of a step); start: half kick, drift
   // and check (the start of the next). Returns drift()'s answer.
+  // Both half kicks and the drift of free particles [begin, end), in one pass (integrate()'s
+  // fused pass where no particle is fixed).
+  int kick_kick_drift(std::size_t begin, std::size_t end, double half_dt, double dt, double limit2,
+                      double near_limit2);
   int integrate(std::size_t begin, std::size_t end, bool finish, bool start, double half_dt,
                 double dt, double cos_a, double sin_a, double limit2, double near_limit2);
   // Per thread, this step: kMovedSkin (a particle moved skin/2 since the rebuild: rebuild),
@@ -237,6 +244,7 @@ class Simulation {
   };
   std::vector<Lane> lanes_;
   std::size_t prefetch_from_ = kPrefetchFrom;
+  bool fused_integration_ = true;
   // The lanes' buffers are +0 between steps: the reduction zeroes what it has read, so no lane
   // clears its buffer before it adds (false after a run that threw part-way).
   bool lane_buffers_clean_ = true;
