@@ -279,7 +279,7 @@ void Simulation::force_lane(Lane& out) {
     // C: the sums, in pair order.
     for (std::size_t c = 0; c < n; ++c) {
       const std::uint32_t k = B.pair[c];
-      const auto [i, j] = pairs[k];
+      const auto i = static_cast<std::uint32_t>(B.i[c]), j = static_cast<std::uint32_t>(B.j[c]);
       H[3 * k] = B.hx[c]; H[3 * k + 1] = B.hy[c]; H[3 * k + 2] = B.hz[c];
       const Vec3 f{B.fx[c], B.fy[c], B.fz[c]};
       add_force(i, f, {B.tix[c], B.tiy[c], B.tiz[c]});
