@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <stdexcept>
 #include <istream>
@@ -274,6 +275,10 @@ void Simulation::run_steps(std::uint64_t steps) {
   // (the first drift is pass 0, the end of step s is pass s + 1) is at pass_cut[p % 2], written by
   // thread 0 before it publishes pass p - 1: both threads integrate pass p with the same cut.
   const bool p2p = threads == kLanes;
+  static const std::uint32_t spin_limit = [] {
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    return policy && (std::string(policy) == "passive" || std::string(policy) == "PASSIVE") ? 0u : 1u << 17;
+  }();
   struct alignas(64) Progress {
     std::atomic<std::uint64_t> forces{0}, passes{0};
   };
@@ -355,13 +360,14 @@ void Simulation::run_steps(std::uint64_t steps) {
 #pragma omp barrier
       if (time_waits) waited += sec(w0, Clock::now());
     };
-    // Until the other thread's counter reaches v. It runs on its own core, so spin; yield after
-    // ~10^5 spins (a loaded machine, or a preempted vCPU). balance: a wait that steers the cut.
+    // Until the other thread's counter reaches v. It runs on its own core, so spin, as libgomp's
+    // barriers do; yield after ~10^5 spins (a loaded machine, a preempted vCPU), or at once
+    // with OMP_WAIT_POLICY=passive (README). balance: a wait that steers the cut.
     const auto wait_for = [&](const std::atomic<std::uint64_t>& counter, std::uint64_t v, bool balance) {
       if (counter.load(std::memory_order_acquire) >= v) return;
       const auto w0 = Clock::now();
       for (std::uint32_t spins = 0; counter.load(std::memory_order_acquire) < v; ++spins) {
-        if (spins < (1u << 17)) {
+        if (spins < spin_limit) {
 #if defined(__x86_64__) || defined(__i386__)
           __builtin_ia32_pause();
 #endif
