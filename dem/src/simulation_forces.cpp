@@ -128,6 +128,7 @@ struct ContactBlock {
   static constexpr std::size_t kSize = 128;  // the touched arrays stay in L1 (512: −20 %)
   alignas(64) std::uint32_t pair[kSize];  // index into the pair list
   alignas(64) std::int32_t i[kSize], j[kSize];
+  alignas(64) std::int32_t apart[kSize];  // 1: the pair does not touch (its results are not read)
   alignas(64) double fx[kSize], fy[kSize], fz[kSize];     // on i (on j: the opposite)
   alignas(64) double tix[kSize], tiy[kSize], tiz[kSize];  // torque on i
   alignas(64) double tjx[kSize], tjy[kSize], tjz[kSize];  // torque on j
@@ -192,10 +193,11 @@ void Simulation::force_lane(Lane& out) {
   const bool prefetch = prefetches();
   for (std::size_t b0 = 0; b0 < n_near; b0 += ContactBlock::kSize) {
     const std::size_t b1 = std::min(n_near, b0 + ContactBlock::kSize);
-    // A: which pairs touch. A pair that has just opened forgets its history (and its spring
-    // energy); the test is one rarely taken branch, so touching and not touching pairs mix freely.
-    std::size_t n = 0;
-    for (std::size_t q = b0; q < b1; ++q) {
+    // A: the block's pairs. Which of them touch is worked out in B, in SIMD lanes (a pair
+    // apart costs B a lane, but 9 in 10 near pairs touch, and a scalar test cost more).
+    const std::size_t n = b1 - b0;
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::size_t q = b0 + c;
       if (prefetch && q + kPrefetchAhead < n_near) {
         const std::uint32_t ja = pairs[near[q + kPrefetchAhead]].j;
         __builtin_prefetch(x + ja); __builtin_prefetch(y + ja); __builtin_prefetch(z + ja);
@@ -205,32 +207,21 @@ void Simulation::force_lane(Lane& out) {
         __builtin_prefetch(F + 6 * static_cast<std::size_t>(ja), 1);
       }
       const std::uint32_t k = near[q];
-      const auto [i, j] = pairs[k];
-      const Vec3 d{x[i] - x[j], y[i] - y[j], z[i] - z[j]};
-      const double reach = rad[i] + rad[j];
-      const bool apart = norm2(d) >= reach * reach;
-      B.pair[n] = static_cast<std::uint32_t>(k);
-      B.i[n] = static_cast<std::int32_t>(i);
-      B.j[n] = static_cast<std::int32_t>(j);
-      n += apart ? 0 : 1;
-      double* h = H + 3 * k;
-      // By the bits, so that a history of −0 components is reset to +0 as well.
-      const std::uint64_t bits = std::bit_cast<std::uint64_t>(h[0]) | std::bit_cast<std::uint64_t>(h[1]) |
-                                 std::bit_cast<std::uint64_t>(h[2]);
-      if (apart & (bits != 0)) {
-        if (Energy) out.ledger.spring_lost += 0.5 * law.tangential_stiffness(pc[k].m_eff) * norm2(Vec3{h[0], h[1], h[2]});
-        h[0] = h[1] = h[2] = 0.0;
-      }
+      B.pair[c] = k;
+      B.i[c] = static_cast<std::int32_t>(pairs[k].i);
+      B.j[c] = static_cast<std::int32_t>(pairs[k].j);
     }
-    // B: the contact law for the touching pairs, several at once (same arithmetic as
-    // ContactLaw::evaluate, component by component).
+    // B: the contact law, several pairs at once (same arithmetic as ContactLaw::evaluate,
+    // component by component); what it gives for a pair apart is not read.
 #pragma GCC ivdep
     for (std::size_t c = 0; c < n; ++c) {
       const std::uint32_t k = B.pair[c];
       const std::int32_t i = B.i[c], j = B.j[c];
       const Vec3 d{x[i] - x[j], y[i] - y[j], z[i] - z[j]};
       const double reach = rad[i] + rad[j];
-      const double dist = std::sqrt(norm2(d));
+      const double d2 = norm2(d);
+      B.apart[c] = d2 >= reach * reach ? 1 : 0;
+      const double dist = std::sqrt(d2);
       const Vec3 nrm = d / dist;
       const double overlap = reach - dist;
       const double ai = rad[i] - 0.5 * overlap, aj = rad[j] - 0.5 * overlap;
@@ -276,11 +267,25 @@ void Simulation::force_lane(Lane& out) {
         B.ftx[c] = ft.x; B.fty[c] = ft.y; B.ftz[c] = ft.z;
       }
     }
-    // C: the sums, in pair order.
+    // C: the sums, in pair order. A pair that has just opened forgets its history (and its
+    // spring energy).
+    std::size_t touching = 0;
     for (std::size_t c = 0; c < n; ++c) {
       const std::uint32_t k = B.pair[c];
+      double* h = H + 3 * k;
+      if (B.apart[c]) {
+        // By the bits, so that a history of −0 components is reset to +0 as well.
+        const std::uint64_t bits = std::bit_cast<std::uint64_t>(h[0]) | std::bit_cast<std::uint64_t>(h[1]) |
+                                   std::bit_cast<std::uint64_t>(h[2]);
+        if (bits != 0) {
+          if (Energy) out.ledger.spring_lost += 0.5 * law.tangential_stiffness(pc[k].m_eff) * norm2(Vec3{h[0], h[1], h[2]});
+          h[0] = h[1] = h[2] = 0.0;
+        }
+        continue;
+      }
+      ++touching;
       const auto i = static_cast<std::uint32_t>(B.i[c]), j = static_cast<std::uint32_t>(B.j[c]);
-      H[3 * k] = B.hx[c]; H[3 * k + 1] = B.hy[c]; H[3 * k + 2] = B.hz[c];
+      h[0] = B.hx[c]; h[1] = B.hy[c]; h[2] = B.hz[c];
       const Vec3 f{B.fx[c], B.fy[c], B.fz[c]};
       add_force(i, f, {B.tix[c], B.tiy[c], B.tiz[c]});
       add_force(j, -f, {B.tjx[c], B.tjy[c], B.tjz[c]});
@@ -298,7 +303,7 @@ void Simulation::force_lane(Lane& out) {
                                {B.velx[c], B.vely[c], B.velz[c]}, pc[k].m_eff, B.fn[c], f,
                                {B.ftx[c], B.fty[c], B.ftz[c]}});
     }
-    contacts += n;
+    contacts += touching;
   }
 
   const auto t_walls = timing_ ? Clock::now() : Clock::time_point{};
@@ -344,19 +349,10 @@ void Simulation::force_lane(Lane& out) {
     const double omega = sw.omega_x, mu = sw.friction;
     for (std::size_t b0 = k0; b0 < k1; b0 += ContactBlock::kSize) {
       const std::size_t b1 = std::min(k1, b0 + ContactBlock::kSize);
-      std::size_t n = 0;
-      for (std::size_t k = b0; k < b1; ++k) {
-        const std::uint32_t i = cand[k].i;
-        const Vec3 d{x[i] - cx, y[i] - cy, z[i] - cz};
-        const bool apart = std::sqrt(norm2(d)) + rad[i] - R <= 0.0;
-        B.pair[n] = static_cast<std::uint32_t>(k);
-        B.i[n] = static_cast<std::int32_t>(i);
-        n += apart ? 0 : 1;
-        if (apart) {
-          Vec3& h = cand[k].history;
-          if (Energy && norm2(h) > 0.0) out.ledger.spring_lost += 0.5 * law.tangential_stiffness(mass[i]) * norm2(h);
-          h = {};
-        }
+      const std::size_t n = b1 - b0;
+      for (std::size_t c = 0; c < n; ++c) {
+        B.pair[c] = static_cast<std::uint32_t>(b0 + c);
+        B.i[c] = static_cast<std::int32_t>(cand[b0 + c].i);
       }
 #pragma GCC ivdep
       for (std::size_t c = 0; c < n; ++c) {
@@ -366,6 +362,7 @@ void Simulation::force_lane(Lane& out) {
         const Vec3 d = pos - Vec3{cx, cy, cz};
         const double dist = std::sqrt(norm2(d));
         const double overlap = dist + rad[i] - R;
+        B.apart[c] = overlap <= 0.0 ? 1 : 0;
         const Vec3 nrm = -d / dist;
         const Vec3 cp = pos - (rad[i] - 0.5 * overlap) * nrm;
         const Vec3 vwall = cross(Vec3{omega, 0.0, 0.0}, cp - Vec3{cx, cy, cz});
@@ -393,8 +390,16 @@ void Simulation::force_lane(Lane& out) {
           B.wall_work[c] = dot(force, vwall) * dt;
         }
       }
+      std::size_t touching = 0;
       for (std::size_t c = 0; c < n; ++c) {
         const std::uint32_t k = B.pair[c];
+        if (B.apart[c]) {  // a contact that has opened forgets its history
+          Vec3& h = cand[k].history;
+          if (Energy && norm2(h) > 0.0) out.ledger.spring_lost += 0.5 * law.tangential_stiffness(mass[cand[k].i]) * norm2(h);
+          h = {};
+          continue;
+        }
+        ++touching;
         cand[k].history = {B.hx[c], B.hy[c], B.hz[c]};
         if constexpr (Energy) {
           out.ledger.dashpot += B.dashpot[c];
@@ -407,7 +412,7 @@ void Simulation::force_lane(Lane& out) {
           max_overlap = std::max(max_overlap, B.overlap_rel[c]);
         }
       }
-      contacts += n;
+      contacts += touching;
     }
   };
   for (const auto& [k0, k1] : out.wall_runs) {  // each a run of one wall's candidates
