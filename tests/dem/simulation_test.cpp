@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "dem/simulation.hpp"
 
@@ -94,86 +95,77 @@ TEST(Simulation, HistoryIsDroppedWhenTheContactOpens) {
   EXPECT_EQ(first.z, second.z);
 }
 
-TEST(Simulation, PairHistoryIsDroppedWhenTheContactOpens) {
-  // A sliding contact is pulled apart while its spring is stretched (a collision that ends by
-  // itself ends with ζ = 0, which would hide a history that is kept), and then set up again:
-  // the second slide must not remember the first, to the last bit. The pair keeps its slot in
-  // the pair list throughout (no rebuild), so only the force loop can drop its history.
-  dem::Particles p;
-  p.add({0, 0, 0}, 1e-3, 1308.0);
-  p.add({2e-3 - 1e-5, 0, 0}, 1e-3, 1308.0);
+namespace {
+
+// A sliding contact is pulled apart while its spring is stretched (a collision that ends by
+// itself ends with ζ = 0, which would hide a history that is kept), and then set up again: the
+// second slide must not remember the first, to the last bit. place(gap) sets particle i sliding
+// at `gap` from contact and computes the forces; the first separation matters as well, since
+// compute_forces() advances a spring by one step.
+void expect_second_slide_forgets_the_first(dem::Simulation& sim, const std::function<void(double)>& place,
+                                           std::size_t i) {
+  auto slide = [&] {
+    place(-1e-5);
+    for (int k = 0; k < 20; ++k) sim.step();
+    EXPECT_EQ(sim.contact_count(), 1u);
+    return std::pair{sim.particles().velocity(i), sim.particles().spin(i)};
+  };
+  auto separate = [&] {
+    place(3e-4);  // 0.3 mm apart, within the skin: the contact stays listed
+    EXPECT_EQ(sim.contact_count(), 0u);
+  };
+  separate();
+  const auto first = slide();
+  separate();
+  const auto second = slide();
+  EXPECT_GT(norm2(first.second), 0.0);  // friction spun it
+  EXPECT_EQ(first.first.x, second.first.x);
+  EXPECT_EQ(first.first.y, second.first.y);
+  EXPECT_EQ(first.second.x, second.second.x);
+  EXPECT_EQ(first.second.z, second.second.z);
+}
+
+dem::Simulation sliding_scene(dem::Particles p) {
   dem::ContactParameters c;
   dem::SimulationSettings s;
   s.dt = c.collision_time / 50.0;
   s.gravity = {};
   s.skin = 1e-3;
-  dem::Simulation sim(std::move(p), c, s);
-  auto place = [&](double gap) {
+  return dem::Simulation(std::move(p), c, s);
+}
+
+}  // namespace
+
+TEST(Simulation, PairHistoryIsDroppedWhenTheContactOpens) {
+  // The pair keeps its slot in the pair list throughout (no rebuild), so only the force loop
+  // can drop its history.
+  dem::Particles p;
+  p.add({0, 0, 0}, 1e-3, 1308.0);
+  p.add({2e-3 - 1e-5, 0, 0}, 1e-3, 1308.0);
+  dem::Simulation sim = sliding_scene(std::move(p));
+  expect_second_slide_forgets_the_first(sim, [&](double gap) {
     sim.particles().set_position(0, {0, 0, 0});
     sim.particles().set_position(1, {2e-3 + gap, 0, 0});
     sim.particles().set_velocity(0, {0, 0, 0});
     sim.particles().set_velocity(1, {0, 0.1, 0});
     for (std::size_t i = 0; i < 2; ++i) sim.particles().set_spin(i, {0, 0, 0});
     sim.compute_forces();
-  };
-  auto slide = [&] {
-    place(-1e-5);
-    for (int k = 0; k < 20; ++k) sim.step();
-    EXPECT_EQ(sim.contact_count(), 1u);
-    return std::pair{sim.particles().velocity(1), sim.particles().spin(1)};
-  };
-  // Apart by 0.3 mm, within the skin: the pair stays listed. (Before the first slide as well:
-  // compute_forces() advances a spring by one step, so both slides start from a dropped one.)
-  auto separate = [&] {
-    place(3e-4);
-    EXPECT_EQ(sim.contact_count(), 0u);
-  };
-  separate();
-  const auto first = slide();
-  separate();
-  const auto second = slide();
+  }, 1);
   EXPECT_EQ(sim.rebuilds(), 1u);
-  EXPECT_NE(first.second.z, 0.0);  // friction spun it
-  EXPECT_EQ(first.first.y, second.first.y);
-  EXPECT_EQ(first.second.z, second.second.z);
 }
 
 TEST(Simulation, SphereWallHistoryIsDroppedWhenTheContactOpens) {
-  // As above, against the inside of a rotating sphere (the SIMD wall loop; the wall's own
-  // motion stretches the spring even of a particle at rest, so here the first separation
-  // matters).
+  // Against the inside of a rotating sphere (the SIMD wall loop).
   dem::Particles p;
   p.add({0, 0, -0.019 - 1e-5}, 1e-3, 1308.0);
-  dem::ContactParameters c;
-  dem::SimulationSettings s;
-  s.dt = c.collision_time / 50.0;
-  s.gravity = {};
-  s.skin = 1e-3;
-  dem::Simulation sim(std::move(p), c, s);
+  dem::Simulation sim = sliding_scene(std::move(p));
   sim.add_wall(dem::SphereWall{{0, 0, 0}, 0.02, 1.5, 0.7});
-  auto place = [&](double gap) {
+  expect_second_slide_forgets_the_first(sim, [&](double gap) {
     sim.particles().set_position(0, {0, 0, -0.019 + gap});
     sim.particles().set_velocity(0, {0, 0.1, 0});
     sim.particles().set_spin(0, {0, 0, 0});
     sim.compute_forces();
-  };
-  auto slide = [&] {
-    place(-1e-5);
-    for (int k = 0; k < 20; ++k) sim.step();
-    EXPECT_EQ(sim.contact_count(), 1u);
-    return std::pair{sim.particles().velocity(0), sim.particles().spin(0)};
-  };
-  auto separate = [&] {
-    place(3e-4);
-    EXPECT_EQ(sim.contact_count(), 0u);
-  };
-  separate();
-  const auto first = slide();
-  separate();
-  const auto second = slide();
-  EXPECT_NE(first.second.x, 0.0);
-  EXPECT_EQ(first.first.y, second.first.y);
-  EXPECT_EQ(first.second.x, second.second.x);
+  }, 0);
 }
 
 TEST(Simulation, NearListsKeepAPairThatHoldsAHistoryUntilItsSpringIsDropped) {
