@@ -312,14 +312,18 @@ void Simulation::force_lane(Lane& out) {
   const double* __restrict mass = p_.mass.data();
   WallCandidate* __restrict cand = wall_candidates_.data();
   // One wall contact as ContactLaw::evaluate and account() do it: any wall, any option.
+  // A wall contact that has opened forgets its history (and its spring energy).
+  auto drop_wall_history = [&](WallCandidate& c) {
+    if (Energy && norm2(c.history) > 0.0)
+      out.ledger.spring_lost += 0.5 * law.tangential_stiffness(mass[c.i]) * norm2(c.history);
+    c.history = {};
+  };
   auto wall_contact = [&](std::size_t k) {
     auto& c = cand[k];
     const std::uint32_t i = c.i;
     const auto t = touch(walls_[c.wall], Vec3{x[i], y[i], z[i]}, rad[i]);
     if (!t) {
-      if (Energy && norm2(c.history) > 0.0)
-        out.ledger.spring_lost += 0.5 * law.tangential_stiffness(mass[i]) * norm2(c.history);
-      c.history = {};
+      drop_wall_history(c);
       return;
     }
     const double ai = rad[i] - 0.5 * t->overlap;
@@ -393,10 +397,8 @@ void Simulation::force_lane(Lane& out) {
       std::size_t touching = 0;
       for (std::size_t c = 0; c < n; ++c) {
         const std::uint32_t k = B.pair[c];
-        if (B.apart[c]) {  // a contact that has opened forgets its history
-          Vec3& h = cand[k].history;
-          if (Energy && norm2(h) > 0.0) out.ledger.spring_lost += 0.5 * law.tangential_stiffness(mass[cand[k].i]) * norm2(h);
-          h = {};
+        if (B.apart[c]) {
+          drop_wall_history(cand[k]);
           continue;
         }
         ++touching;
