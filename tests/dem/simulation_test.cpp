@@ -168,6 +168,21 @@ TEST(Simulation, SphereWallHistoryIsDroppedWhenTheContactOpens) {
   }, 0);
 }
 
+TEST(Simulation, FlatWallHistoryIsDroppedWhenTheContactOpens) {
+  // The generic wall path (HistoryIsDroppedWhenTheContactOpens above ends its impacts with ζ = 0,
+  // so it passes even when the history is kept).
+  dem::Particles p;
+  p.add({0, 0, 1e-3 - 1e-5}, 1e-3, 1308.0);
+  dem::Simulation sim = sliding_scene(std::move(p));
+  sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, 0.7});
+  expect_second_slide_forgets_the_first(sim, [&](double gap) {
+    sim.particles().set_position(0, {0, 0, 1e-3 + gap});
+    sim.particles().set_velocity(0, {0, 0.1, 0});
+    sim.particles().set_spin(0, {0, 0, 0});
+    sim.compute_forces();
+  }, 0);
+}
+
 TEST(Simulation, NearListsKeepAPairThatHoldsAHistoryUntilItsSpringIsDropped) {
   // A sliding contact pulled apart by 40 µm in one step, past a near skin of 20 µm: the pair
   // must stay in the near list so that the step it opens drops its spring energy into the
