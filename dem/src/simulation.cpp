@@ -131,6 +131,7 @@ void Simulation::rebuild_finish(int parts) {
     std::inplace_merge(scratch_pairs_.begin(), scratch_pairs_.begin() + mid, scratch_pairs_.end());
   }
   // Pairs: carry each history over by pair identity (both lists are sorted).
+  store_near_history();
   std::vector<Vec3> history(scratch_pairs_.size());
   for (std::size_t a = 0, b = 0; a < scratch_pairs_.size() && b < pairs_.size();) {
     if (pairs_[b] < scratch_pairs_[a]) ++b;
@@ -182,6 +183,7 @@ void Simulation::set_near_skin_share(double share) {
   if (!(share > 0.0 && share <= 1.0))
     throw std::invalid_argument("near_skin_share = " + fmt(share) + ": must be in (0, 1]");
   s_.near_skin_share = share;
+  store_near_history();
   for (auto& lane : lanes_) lane.near_valid = false;
 }
 
@@ -218,6 +220,7 @@ void Simulation::set_contact(const ContactParameters& contact, double dt) {
                                 fmt(law.stable_time_step()) + " s of the new contact law");
   law_ = law;
   s_.dt = dt;
+  store_near_history();
   refresh_pair_constants();
   compute_forces();
 }
@@ -748,7 +751,7 @@ void Simulation::save(std::ostream& o) const {
     else put(o, std::get<SphereWall>(w));
   }
   put_vec(o, pairs_);
-  put_vec(o, pair_history_);
+  put_vec(o, current_pair_history());
   put_vec(o, wall_candidates_);
   put_vec(o, x0_);
   put_vec(o, y0_);
@@ -781,6 +784,9 @@ void Simulation::load(std::istream& in) {
   std::uint64_t magic = 0;
   get(in, magic);
   if (magic != kMagic) throw std::runtime_error("not a tumbler checkpoint (bad magic number)");
+  // The near lists' histories belong to the state being replaced (and their pair indices to its
+  // pair list): dropped, also if the read fails part-way.
+  for (auto& lane : lanes_) lane.near_valid = false;
   for (auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.fx,
                   &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz, &p_.radius, &p_.mass, &p_.inv_mass,
                   &p_.inv_inertia})

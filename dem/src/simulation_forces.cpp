@@ -134,7 +134,7 @@ struct ContactBlock {
   alignas(64) double tjx[kSize], tjy[kSize], tjz[kSize];  // torque on j
   alignas(64) double hx[kSize], hy[kSize], hz[kSize];     // the new ζ
   alignas(64) double elastic[kSize], overlap_rel[kSize];
-  alignas(64) double dashpot[kSize], friction[kSize], wall_work[kSize];  // energy tracking
+  alignas(64) double dashpot[kSize], friction[kSize], wall_work[kSize], spring_lost[kSize];  // energy
   // What an observer is shown (verification only).
   alignas(64) double nx[kSize], ny[kSize], nz[kSize], overlap[kSize], velx[kSize], vely[kSize],
       velz[kSize], fn[kSize], ftx[kSize], fty[kSize], ftz[kSize];
@@ -160,11 +160,6 @@ void Simulation::force_lane(Lane& out) {
   const double* __restrict wy = p_.wy.data();
   const double* __restrict wz = p_.wz.data();
   const double* __restrict rad = p_.radius.data();
-  const Pair* __restrict pairs = pairs_.data();
-  const PairConstants* __restrict pc = pair_constants_.data();
-  // ζ of pair k at H[3k .. 3k+2] (Vec3 is three packed doubles).
-  static_assert(sizeof(Vec3) == 3 * sizeof(double));
-  double* __restrict H = pair_history_.empty() ? nullptr : &pair_history_[0].x;
   const ContactLaw law = law_;
   const KernelConstants kc(law.parameters(), law.omega0_squared(), law.gamma());
   const double dt = s_.dt, ks_ratio = law.parameters().stiffness_ratio;
@@ -186,41 +181,53 @@ void Simulation::force_lane(Lane& out) {
   ContactBlock& B = *out.block;
 
   // Only the near list's pairs: the others neither touch nor hold a history (build_near).
-  const std::uint32_t* __restrict near = out.near.data();
   const std::size_t n_near = out.near.size();
+  const double* __restrict near_m_eff = out.near_m_eff.data();
+  const double* __restrict near_mu = out.near_mu.data();
+  const std::int32_t* __restrict near_fixed_side = out.near_fixed_side.data();
+  double* __restrict near_hx = out.near_hx.data();
+  double* __restrict near_hy = out.near_hy.data();
+  double* __restrict near_hz = out.near_hz.data();
+  const std::int32_t* __restrict near_i = out.near_i.data();
+  const std::int32_t* __restrict near_j = out.near_j.data();
   // The near side i streams in order, which the hardware prefetches; the far side j jumps
   // about within a few slabs of the spatial order, 10 arrays at once, which it does not.
   const bool prefetch = prefetches();
   for (std::size_t b0 = 0; b0 < n_near; b0 += ContactBlock::kSize) {
     const std::size_t b1 = std::min(n_near, b0 + ContactBlock::kSize);
-    // A: the block's pairs. Which of them touch is worked out in B, in SIMD lanes (a pair
-    // apart costs B a lane, but 9 in 10 near pairs touch, and a scalar test cost more).
     const std::size_t n = b1 - b0;
-    for (std::size_t c = 0; c < n; ++c) {
-      const std::size_t q = b0 + c;
-      if (prefetch && q + kPrefetchAhead < n_near) {
-        const std::uint32_t ja = pairs[near[q + kPrefetchAhead]].j;
+    // A: the far sides of the pairs ahead, prefetched. Which pairs touch is worked out in B, in
+    // SIMD lanes (a pair apart costs B a lane, but 9 in 10 near pairs touch, and a scalar test
+    // cost more).
+    if (prefetch) {
+      for (std::size_t q = b0 + kPrefetchAhead; q < std::min(n_near, b1 + kPrefetchAhead); ++q) {
+        const auto ja = static_cast<std::size_t>(near_j[q]);
         __builtin_prefetch(x + ja); __builtin_prefetch(y + ja); __builtin_prefetch(z + ja);
         __builtin_prefetch(rad + ja);
         __builtin_prefetch(vx + ja); __builtin_prefetch(vy + ja); __builtin_prefetch(vz + ja);
         __builtin_prefetch(wx + ja); __builtin_prefetch(wy + ja); __builtin_prefetch(wz + ja);
-        __builtin_prefetch(F + 6 * static_cast<std::size_t>(ja), 1);
+        __builtin_prefetch(F + 6 * ja, 1);
       }
-      const std::uint32_t k = near[q];
-      B.pair[c] = k;
-      B.i[c] = static_cast<std::int32_t>(pairs[k].i);
-      B.j[c] = static_cast<std::int32_t>(pairs[k].j);
     }
     // B: the contact law, several pairs at once (same arithmetic as ContactLaw::evaluate,
-    // component by component); what it gives for a pair apart is not read.
+    // component by component); what it gives for a pair apart is not read. What belongs to the
+    // pair (reduced mass, friction, history) it reads beside the near list, with vector loads.
+    const std::int32_t* __restrict block_i = near_i + b0;
+    const std::int32_t* __restrict block_j = near_j + b0;
+    const double* __restrict block_m_eff = near_m_eff + b0;
+    const double* __restrict block_mu = near_mu + b0;
+    const std::int32_t* __restrict block_fixed_side = near_fixed_side + b0;
+    double* __restrict block_hx = near_hx + b0;
+    double* __restrict block_hy = near_hy + b0;
+    double* __restrict block_hz = near_hz + b0;
 #pragma GCC ivdep
     for (std::size_t c = 0; c < n; ++c) {
-      const std::uint32_t k = B.pair[c];
-      const std::int32_t i = B.i[c], j = B.j[c];
+      const std::int32_t i = block_i[c], j = block_j[c];
       const Vec3 d{x[i] - x[j], y[i] - y[j], z[i] - z[j]};
       const double reach = rad[i] + rad[j];
       const double d2 = norm2(d);
-      B.apart[c] = d2 >= reach * reach ? 1 : 0;
+      const bool apart = d2 >= reach * reach;
+      B.apart[c] = apart ? 1 : 0;
       const double dist = std::sqrt(d2);
       const Vec3 nrm = d / dist;
       const double overlap = reach - dist;
@@ -228,11 +235,16 @@ void Simulation::force_lane(Lane& out) {
       const Vec3 vi{vx[i], vy[i], vz[i]}, wi{wx[i], wy[i], wz[i]};
       const Vec3 vj{vx[j], vy[j], vz[j]}, wj{wx[j], wy[j], wz[j]};
       const Vec3 vel = (vi + cross(wi, -ai * nrm)) - (vj + cross(wj, aj * nrm));
-      const double m_eff = pc[k].m_eff;
-      const Vec3 old{H[3 * k], H[3 * k + 1], H[3 * k + 2]};
+      const double m_eff = block_m_eff[c];
+      const Vec3 old{block_hx[c], block_hy[c], block_hz[c]};
       const ContactKernelOut r = contact_kernel<Model, Plain>(kc, nrm.x, nrm.y, nrm.z, overlap, vel.x, vel.y,
-                                                              vel.z, m_eff, pc[k].mu, old.x, old.y, old.z, dt);
-      B.hx[c] = r.hx; B.hy[c] = r.hy; B.hz[c] = r.hz;  // stored in C (AVX2 has no scatter)
+                                                              vel.z, m_eff, block_mu[c], old.x, old.y, old.z, dt);
+      // The history lives here until the near lists are built again (store_near_history): a
+      // pair apart forgets it (+0), and with it the spring's energy, added up in C.
+      block_hx[c] = apart ? 0.0 : r.hx;
+      block_hy[c] = apart ? 0.0 : r.hy;
+      block_hz[c] = apart ? 0.0 : r.hz;
+      if constexpr (Energy) B.spring_lost[c] = 0.5 * (ks_ratio * m_eff * w0sq) * norm2(old);
       const Vec3 force{r.fx, r.fy, r.fz}, ft{r.tfx, r.tfy, r.tfz}, zeta{r.hx, r.hy, r.hz};
       const Vec3 arm_t = cross(nrm, ft);
       const Vec3 ti = -ai * arm_t, tj = -aj * arm_t;
@@ -253,7 +265,7 @@ void Simulation::force_lane(Lane& out) {
         // A wall particle's contact point moves with the rigid wall: ω × r_c. Skipped in a lane
         // without wall particles (loop-invariant: the compiler unswitches it).
         if (wall_pairs) {
-          const bool i_fixed = pc[k].fixed_side == 1;
+          const bool i_fixed = block_fixed_side[c] == 1;
           const double a = i_fixed ? ai : aj;
           const Vec3 vf = select(i_fixed, vi, vj), wf = select(i_fixed, wi, wj);
           const Vec3 vwall = vf + cross(wf, (i_fixed ? -a : a) * nrm);
@@ -267,25 +279,17 @@ void Simulation::force_lane(Lane& out) {
         B.ftx[c] = ft.x; B.fty[c] = ft.y; B.ftz[c] = ft.z;
       }
     }
-    // C: the sums, in pair order. A pair that has just opened forgets its history (and its
-    // spring energy).
+    // C: the sums, in pair order, and the spring energy of the pairs that have just opened.
     std::size_t touching = 0;
     for (std::size_t c = 0; c < n; ++c) {
-      const std::uint32_t k = B.pair[c];
-      double* h = H + 3 * k;
+      const std::size_t q = b0 + c;
       if (B.apart[c]) {
-        // By the bits, so that a history of −0 components is reset to +0 as well.
-        const std::uint64_t bits = std::bit_cast<std::uint64_t>(h[0]) | std::bit_cast<std::uint64_t>(h[1]) |
-                                   std::bit_cast<std::uint64_t>(h[2]);
-        if (bits != 0) {
-          if (Energy) out.ledger.spring_lost += 0.5 * law.tangential_stiffness(pc[k].m_eff) * norm2(Vec3{h[0], h[1], h[2]});
-          h[0] = h[1] = h[2] = 0.0;
-        }
+        // +0 for a pair that held no history: the sum (never −0) keeps its bits.
+        if constexpr (Energy) out.ledger.spring_lost += B.spring_lost[c];
         continue;
       }
       ++touching;
-      const auto i = static_cast<std::uint32_t>(B.i[c]), j = static_cast<std::uint32_t>(B.j[c]);
-      h[0] = B.hx[c]; h[1] = B.hy[c]; h[2] = B.hz[c];
+      const auto i = static_cast<std::uint32_t>(near_i[q]), j = static_cast<std::uint32_t>(near_j[q]);
       const Vec3 f{B.fx[c], B.fy[c], B.fz[c]};
       add_force(i, f, {B.tix[c], B.tiy[c], B.tiz[c]});
       add_force(j, -f, {B.tjx[c], B.tjy[c], B.tjz[c]});
@@ -296,11 +300,11 @@ void Simulation::force_lane(Lane& out) {
       if constexpr (Energy) {
         out.ledger.dashpot += B.dashpot[c];
         out.ledger.friction += B.friction[c];
-        if (wall_pairs && pc[k].fixed_side) out.ledger.wall_work += B.wall_work[c];
+        if (wall_pairs && near_fixed_side[q]) out.ledger.wall_work += B.wall_work[c];
       }
       if constexpr (Observe)
         observer_->on_contact({false, i, j, {B.nx[c], B.ny[c], B.nz[c]}, B.overlap[c],
-                               {B.velx[c], B.vely[c], B.velz[c]}, pc[k].m_eff, B.fn[c], f,
+                               {B.velx[c], B.vely[c], B.velz[c]}, near_m_eff[q], B.fn[c], f,
                                {B.ftx[c], B.fty[c], B.ftz[c]}});
     }
     contacts += touching;
@@ -318,7 +322,9 @@ void Simulation::force_lane(Lane& out) {
       out.ledger.spring_lost += 0.5 * law.tangential_stiffness(mass[c.i]) * norm2(c.history);
     c.history = {};
   };
-  auto wall_contact = [&](std::size_t k) {
+  // The wall loops take the constants by value: captured by reference, dt and the rest become
+  // addressable, and GCC then reloads them in pass B after each store and does not vectorize it.
+  auto wall_contact = [=, this, &out, &elastic, &max_overlap, &contacts](std::size_t k) {
     auto& c = cand[k];
     const std::uint32_t i = c.i;
     const auto t = touch(walls_[c.wall], Vec3{x[i], y[i], z[i]}, rad[i]);
@@ -348,7 +354,8 @@ void Simulation::force_lane(Lane& out) {
   // The candidates of one sphere wall in blocks, as the pairs: (A) which touch (a wall contact
   // that has opened forgets its history), (B) touch() and the law in SIMD lanes, (C) the sums in
   // candidate order. The same arithmetic as wall_contact, expression by expression.
-  auto sphere_wall_run = [&](std::size_t k0, std::size_t k1, const SphereWall& sw) {
+  auto sphere_wall_run = [=, this, &out, &elastic, &max_overlap, &contacts, &B](std::size_t k0, std::size_t k1,
+                                                                               const SphereWall& sw) {
     const double cx = sw.centre.x, cy = sw.centre.y, cz = sw.centre.z, R = sw.radius;
     const double omega = sw.omega_x, mu = sw.friction;
     for (std::size_t b0 = k0; b0 < k1; b0 += ContactBlock::kSize) {
@@ -504,6 +511,25 @@ void Simulation::reduce_forces(std::size_t begin, std::size_t end) {
   }
 }
 
+void Simulation::copy_near_history(const Lane& lane, std::vector<Vec3>& history) {
+  if (!lane.near_valid) return;  // pair_history_ is the record already
+  Vec3* __restrict h = history.data();
+  for (std::size_t q = 0; q < lane.near.size(); ++q)
+    h[lane.near[q]] = {lane.near_hx[q], lane.near_hy[q], lane.near_hz[q]};
+}
+
+void Simulation::store_near_history(Lane& lane) { copy_near_history(lane, pair_history_); }
+
+void Simulation::store_near_history() {
+  for (auto& lane : lanes_) store_near_history(lane);
+}
+
+std::vector<Vec3> Simulation::current_pair_history() const {
+  std::vector<Vec3> h = pair_history_;
+  for (const auto& lane : lanes_) copy_near_history(lane, h);
+  return h;
+}
+
 void Simulation::build_near(int l) {
   // The lane's pairs that may touch before a particle has moved 0.45 near_skin() from where it
   // is now: those within near_skin() of touching, and any that holds a history (the force loop
@@ -511,6 +537,7 @@ void Simulation::build_near(int l) {
   // out gets closer by at most 0.9 near_skin() before the next build, so it stays apart and adds
   // nothing: the near lists change no bit.
   Lane& lane = lanes_[static_cast<std::size_t>(l)];
+  store_near_history(lane);  // its pairs only: each lane's thread builds its own list
   const double* __restrict x = p_.x.data();
   const double* __restrict y = p_.y.data();
   const double* __restrict z = p_.z.data();
@@ -532,6 +559,27 @@ void Simulation::build_near(int l) {
     m += (dx * dx + dy * dy + dz * dz < reach * reach) | (bits != 0) ? 1 : 0;
   }
   lane.near.resize(m);
+  // What the pair loop reads of each near pair, in the near list's order.
+  lane.near_i.resize(m);
+  lane.near_j.resize(m);
+  lane.near_m_eff.resize(m);
+  lane.near_mu.resize(m);
+  lane.near_fixed_side.resize(m);
+  lane.near_hx.resize(m);
+  lane.near_hy.resize(m);
+  lane.near_hz.resize(m);
+  const PairConstants* __restrict pc = pair_constants_.data();
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::uint32_t k = out[q];
+    lane.near_i[q] = static_cast<std::int32_t>(pairs[k].i);
+    lane.near_j[q] = static_cast<std::int32_t>(pairs[k].j);
+    lane.near_m_eff[q] = pc[k].m_eff;
+    lane.near_mu[q] = pc[k].mu;
+    lane.near_fixed_side[q] = pc[k].fixed_side;
+    lane.near_hx[q] = H[3 * k];
+    lane.near_hy[q] = H[3 * k + 1];
+    lane.near_hz[q] = H[3 * k + 2];
+  }
   lane.near_valid = true;
   // Both lanes build at the same step (one decision for all); the caller records where every
   // particle was then (x1_), each thread for its own particles in run_steps.

@@ -75,6 +75,7 @@ void Simulation::balance_lanes() {
   std::size_t split = 0;
   for (std::size_t seen = 0; split < n && 2 * seen < total; ++split) seen += row[split];
   lane_split_ = split;
+  store_near_history();
   refresh_pair_constants();
 }
 
@@ -87,6 +88,7 @@ void Simulation::reorder(const std::vector<std::size_t>& order) {
       throw std::invalid_argument("Simulation::reorder: not a permutation");
     to[order[k]] = static_cast<std::uint32_t>(k);
   }
+  store_near_history();
   p_.permute(order);
   const auto apply = [&](auto& a) {
     if (a.size() != n) return;  // e.g. ref_x_ before set_fixed_rotation

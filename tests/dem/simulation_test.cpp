@@ -134,15 +134,20 @@ dem::Simulation sliding_scene(dem::Particles p) {
   return dem::Simulation(std::move(p), c, s);
 }
 
+// Two 1 mm spheres 10 µm into each other along x.
+dem::Particles touching_pair() {
+  dem::Particles p;
+  p.add({0, 0, 0}, 1e-3, 1308.0);
+  p.add({2e-3 - 1e-5, 0, 0}, 1e-3, 1308.0);
+  return p;
+}
+
 }  // namespace
 
 TEST(Simulation, PairHistoryIsDroppedWhenTheContactOpens) {
   // The pair keeps its slot in the pair list throughout (no rebuild), so only the force loop
   // can drop its history.
-  dem::Particles p;
-  p.add({0, 0, 0}, 1e-3, 1308.0);
-  p.add({2e-3 - 1e-5, 0, 0}, 1e-3, 1308.0);
-  dem::Simulation sim = sliding_scene(std::move(p));
+  dem::Simulation sim = sliding_scene(touching_pair());
   expect_second_slide_forgets_the_first(sim, [&](double gap) {
     sim.particles().set_position(0, {0, 0, 0});
     sim.particles().set_position(1, {2e-3 + gap, 0, 0});
@@ -152,6 +157,37 @@ TEST(Simulation, PairHistoryIsDroppedWhenTheContactOpens) {
     sim.compute_forces();
   }, 1);
   EXPECT_EQ(sim.rebuilds(), 1u);
+}
+
+TEST(Simulation, HistoriesSurviveANewNearSkinOrContactLaw) {
+  // While the near lists are valid they hold their pairs' histories: a new near skin or contact
+  // law, which has the lists built again, must hand the histories back first.
+  auto sliding_pair = [] {
+    dem::Particles p = touching_pair();
+    p.set_velocity(1, {0, 0.1, 0});
+    return sliding_scene(std::move(p));
+  };
+  auto a = sliding_pair(), b = sliding_pair(), c = sliding_pair(), d = sliding_pair();
+  for (int k = 0; k < 20; ++k) {
+    for (auto* sim : {&a, &b, &c, &d}) sim->step();
+  }
+  ASSERT_EQ(a.contact_count(), 1u);
+  // The near skin changes no bit (build_near): b goes on exactly as a.
+  b.set_near_skin_share(0.5);
+  // The same law again is what compute_forces() alone does (it moves the spring on by a step).
+  c.set_contact(c.law().parameters(), c.settings().dt);
+  d.compute_forces();
+  ASSERT_GT(std::abs(d.particles().tz[1]), 0.0);
+  EXPECT_EQ(c.particles().tz[1], d.particles().tz[1]);
+  for (int k = 0; k < 20; ++k) {
+    for (auto* sim : {&a, &b, &c, &d}) sim->step();
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(a.particles().vy[i], b.particles().vy[i]);
+    EXPECT_EQ(a.particles().wz[i], b.particles().wz[i]);
+    EXPECT_EQ(c.particles().vy[i], d.particles().vy[i]);
+    EXPECT_EQ(c.particles().wz[i], d.particles().wz[i]);
+  }
 }
 
 TEST(Simulation, SphereWallHistoryIsDroppedWhenTheContactOpens) {

@@ -13,9 +13,11 @@ add_test(NAME scene_resume_while_settling
           ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml)
 set_tests_properties(scene_resume_while_settling PROPERTIES LABELS verify TIMEOUT 600
   ENVIRONMENT KILL_WHILE_SETTLING=1)
-# --stop-after 1 s as a study uses it, and 1e-4 s: a stop at every chunk point of the settle and
-# of the rotation, the first one before the rotation's first sample.
-foreach(stop 1 0.0001)
+# --stop-after 0.25 s, a few stops in each phase as a study makes them (the rotation takes about
+# 1 s of wall time here: 1 s, the value until session 15, stopped it on slower code only), and
+# 1e-4 s: a stop at every chunk point of the settle and of the rotation, the first one before the
+# rotation's first sample.
+foreach(stop 0.25 0.0001)
   add_test(NAME scene_stop_after_${stop}_and_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stop_after_resume.sh $<TARGET_FILE:tumbler>
             ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml ${stop})

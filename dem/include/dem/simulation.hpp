@@ -240,6 +240,12 @@ class Simulation {
     bool diagnostics = true;                         // this step: elastic energy, largest overlap
     std::vector<std::array<std::size_t, 2>> wall_runs;  // its wall candidates, one run per wall
     std::vector<std::uint32_t> near;                 // its pairs that may touch (indices, in order)
+    // Beside the near list, in its order, so that the pair loop reads them with vector loads:
+    // each pair's reduced mass, friction and wall side, and its history, which lives here while
+    // the list is valid (store_near_history() writes it back to pair_history_).
+    std::vector<double> near_m_eff, near_mu, near_hx, near_hy, near_hz;
+    std::vector<std::int32_t> near_i, near_j;  // the pair
+    std::vector<std::int32_t> near_fixed_side;  // as PairConstants::fixed_side
     bool near_valid = false;                         // false: build near before the next forces
   };
   std::vector<Lane> lanes_;
@@ -256,6 +262,13 @@ class Simulation {
   void reduce_forces(std::size_t begin, std::size_t end);
   void run_lane(int lane, bool diagnostics = true, bool new_near = false);
   void build_near(int lane);
+  // The near lists hold the histories of their pairs while they are valid: written back before
+  // anything else reads or rearranges pair_history_ (a rebuild, a re-sort, a new split, contact
+  // law or near skin) and merged into what save() writes.
+  static void copy_near_history(const Lane& lane, std::vector<Vec3>& history);
+  void store_near_history(Lane& lane);
+  void store_near_history();
+  std::vector<Vec3> current_pair_history() const;
   double near_skin() const { return s_.near_skin_share * s_.skin; }
   void reset_lane_totals();
   static void reset_lane_totals(Lane& l);
