@@ -431,9 +431,11 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
   r.description = desc + "; " + std::to_string(warmup) + " warm-up steps after the start of rotation";
 
   // Counted bytes: particle arrays (19 doubles + species), the simulation's per-particle arrays
-  // (positions at the last rebuild, include flags, the two lanes' force buffers, rough-wall
-  // reference positions), the cell list's per-particle arrays, and per neighbour pair the pair,
-  // its history, its constants and the rebuild's scratch copy; per wall candidate its record.
+  // (positions at the last rebuild and at the last near build, include flags, the two lanes'
+  // force buffers, rough-wall reference positions), the cell list's per-particle arrays, per
+  // neighbour pair the pair, its history, its constants and the rebuild's scratch copy, per near
+  // pair its index and what the pair loop reads beside it (i, j, wall side, reduced mass,
+  // friction, a copy of the history); per wall candidate its record.
   std::vector<Pair> pairs;
   CellList cl;
   cl.find_pairs(p, sim.settings().skin, pairs);
@@ -442,9 +444,12 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
     if (!p.fixed(i) && c.wall == WallKind::smooth && norm(p.position(i)) + p.radius[i] + sim.settings().skin > c.radius)
       ++wall_cand;
   r.neighbour_pairs = pairs.size();
-  const double per_particle = 19 * 8 + 4 + 3 * 8 + 1 + 2 * 6 * 8 + (r.fixed ? 3 * 8 : 0) + 2 * 4;
+  const double per_particle = 19 * 8 + 4 + 2 * 3 * 8 + 1 + 2 * 6 * 8 + (r.fixed ? 3 * 8 : 0) + 2 * 4;
+  std::size_t near_pairs = 0;
+  for (const auto& lane : sim.lane_loads()) near_pairs += lane.near;
   const double bytes = per_particle * static_cast<double>(p.size()) +
-                       static_cast<double>(pairs.size()) * (8 + 24 + 8 + 24) + static_cast<double>(wall_cand) * 32;
+                       static_cast<double>(pairs.size()) * (8 + 24 + 8 + 24) +
+                       static_cast<double>(near_pairs) * (4 + 3 * 4 + 5 * 8) + static_cast<double>(wall_cand) * 32;
   r.array_bytes_per_particle = bytes / static_cast<double>(r.particles);
   r.rss_bytes_per_particle = (rss1 - rss0) / static_cast<double>(r.particles);
 
