@@ -22,3 +22,7 @@ target_link_libraries(lockstep_floor PRIVATE OpenMP::OpenMP_CXX tumbler_warnings
 # Two cores or two hyperthreads of one: throughput-bound against latency-bound work side by side.
 add_executable(core_probe core_probe.cpp)
 target_link_libraries(core_probe PRIVATE OpenMP::OpenMP_CXX tumbler_warnings)
+
+# What a cache line costs to move between the two cores: one hand-off, and a block read.
+add_executable(line_pingpong line_pingpong.cpp)
+target_link_libraries(line_pingpong PRIVATE OpenMP::OpenMP_CXX tumbler_warnings)
