@@ -625,10 +625,11 @@ int Simulation::drift(std::size_t b, std::size_t e, double dt, double fc, double
 }
 
 int Simulation::kick_kick_drift(std::size_t b, std::size_t e, double h, double dt, double limit2,
-                                double near_limit2) {
+                                double near_limit2, const ForceRows& f) {
   // half_kick_free twice (the end of one step, the start of the next) and drift's free loop, in
   // one pass over free particles: the same operations per particle in the same order, so the
-  // same bits, with the velocities and forces read once instead of three times.
+  // same bits, with the velocities and forces read once instead of three times. The forces are
+  // read from f (particle i in row i - f.first).
   double* __restrict x = p_.x.data();
   double* __restrict y = p_.y.data();
   double* __restrict z = p_.z.data();
@@ -638,12 +639,13 @@ int Simulation::kick_kick_drift(std::size_t b, std::size_t e, double h, double d
   double* __restrict wx = p_.wx.data();
   double* __restrict wy = p_.wy.data();
   double* __restrict wz = p_.wz.data();
-  const double* __restrict fx = p_.fx.data();
-  const double* __restrict fy = p_.fy.data();
-  const double* __restrict fz = p_.fz.data();
-  const double* __restrict tx = p_.tx.data();
-  const double* __restrict ty = p_.ty.data();
-  const double* __restrict tz = p_.tz.data();
+  const double* __restrict fx = f.fx;
+  const double* __restrict fy = f.fy;
+  const double* __restrict fz = f.fz;
+  const double* __restrict tx = f.tx;
+  const double* __restrict ty = f.ty;
+  const double* __restrict tz = f.tz;
+  const std::size_t r = f.first;
   const double* __restrict inv_m = p_.inv_mass.data();
   const double* __restrict inv_i = p_.inv_inertia.data();
   const double* __restrict x0 = x0_.data();
@@ -657,8 +659,9 @@ int Simulation::kick_kick_drift(std::size_t b, std::size_t e, double h, double d
 #pragma GCC ivdep
   for (std::size_t i = b; i < e; ++i) {
     const double im = inv_m[i], ii = inv_i[i];
-    const double ax = h * (fx[i] * im + gx), ay = h * (fy[i] * im + gy), az = h * (fz[i] * im + gz);
-    const double bx = h * tx[i] * ii, by = h * ty[i] * ii, bz = h * tz[i] * ii;
+    const std::size_t k = i - r;
+    const double ax = h * (fx[k] * im + gx), ay = h * (fy[k] * im + gy), az = h * (fz[k] * im + gz);
+    const double bx = h * tx[k] * ii, by = h * ty[k] * ii, bz = h * tz[k] * ii;
     const double ux = vx[i] + ax + ax, uy = vy[i] + ay + ay, uz = vz[i] + az + az;  // (v + a) + a
     vx[i] = ux; vy[i] = uy; vz[i] = uz;
     wx[i] = wx[i] + bx + bx; wy[i] = wy[i] + by + by; wz[i] = wz[i] + bz + bz;
@@ -683,12 +686,20 @@ int Simulation::integrate(std::size_t b, std::size_t e, bool finish, bool start,
     const std::size_t c1 = std::min(e, c0 + kChunk);
     const bool fixed_here = any_fixed(p_, c0, c1);
     const auto kick = fixed_here ? half_kick_mixed : half_kick_free;
-    if (finish) reduce_forces(c0, c1);
     if (finish && start && !fixed_here && fused_integration_) {
-      moved |= kick_kick_drift(c0, c1, h, dt, limit2, near_limit2);
+      // The chunk's forces stay in L1 and are not stored: p_'s force arrays are written where a
+      // step ends without the next one starting (the last step of a run), which is where
+      // anything outside the step reads them.
+      alignas(64) double f[6][kChunk];
+      const ForceRows rows{f[0], f[1], f[2], f[3], f[4], f[5], c0};
+      reduce_forces(c0, c1, rows);
+      moved |= kick_kick_drift(c0, c1, h, dt, limit2, near_limit2, rows);
       continue;
     }
-    if (finish) kick(p_, c0, c1, h, g);
+    if (finish) {
+      reduce_forces(c0, c1, particle_force_rows());
+      kick(p_, c0, c1, h, g);
+    }
     if (start) {
       kick(p_, c0, c1, h, g);
       moved |= drift(c0, c1, dt, fc, fs, limit2, near_limit2, fixed_here);

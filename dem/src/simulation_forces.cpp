@@ -464,7 +464,11 @@ void Simulation::reset_lane_totals(Lane& l) {
   l.pair_seconds = l.wall_seconds = 0.0;
 }
 
-void Simulation::reduce_forces(std::size_t begin, std::size_t end) {
+Simulation::ForceRows Simulation::particle_force_rows() {
+  return {p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data(), 0};
+}
+
+void Simulation::reduce_forces(std::size_t begin, std::size_t end, const ForceRows& out) {
   // F = lane 0's sum + lane 1's sum; outside a lane's range its sum is +0 (as a zeroed buffer),
   // written as + 0.0 so that the bits are those of adding a zeroed buffer (−0 + 0 = +0). What is
   // read is zeroed again for the next step. [begin, end) is cut where a lane's range starts or
@@ -474,12 +478,13 @@ void Simulation::reduce_forces(std::size_t begin, std::size_t end) {
   Lane& L1 = lanes_[1];
   double* __restrict B0 = L0.force.data();
   double* __restrict B1 = L1.force.data();
-  double* __restrict fx = p_.fx.data();
-  double* __restrict fy = p_.fy.data();
-  double* __restrict fz = p_.fz.data();
-  double* __restrict tx = p_.tx.data();
-  double* __restrict ty = p_.ty.data();
-  double* __restrict tz = p_.tz.data();
+  double* __restrict fx = out.fx;
+  double* __restrict fy = out.fy;
+  double* __restrict fz = out.fz;
+  double* __restrict tx = out.tx;
+  double* __restrict ty = out.ty;
+  double* __restrict tz = out.tz;
+  const std::size_t r = out.first;  // particle i in row i - r
   auto clip = [&](std::size_t v) { return std::clamp(v, begin, end); };
   std::size_t cut[6] = {begin, end, clip(L0.lo), clip(L0.hi), clip(L1.lo), clip(L1.hi)};
   std::sort(cut, cut + 6);
@@ -492,19 +497,21 @@ void Simulation::reduce_forces(std::size_t begin, std::size_t end) {
       for (std::size_t i = s0; i < s1; ++i) {
         const double* a = B0 + 6 * i;
         const double* c = B1 + 6 * i;
-        fx[i] = a[0] + c[0]; fy[i] = a[1] + c[1]; fz[i] = a[2] + c[2];
-        tx[i] = a[3] + c[3]; ty[i] = a[4] + c[4]; tz[i] = a[5] + c[5];
+        const std::size_t k = i - r;
+        fx[k] = a[0] + c[0]; fy[k] = a[1] + c[1]; fz[k] = a[2] + c[2];
+        tx[k] = a[3] + c[3]; ty[k] = a[4] + c[4]; tz[k] = a[5] + c[5];
       }
     } else if (in0 || in1) {
       const double* __restrict B = in0 ? B0 : B1;
 #pragma GCC ivdep
       for (std::size_t i = s0; i < s1; ++i) {
         const double* a = B + 6 * i;
-        fx[i] = a[0] + 0.0; fy[i] = a[1] + 0.0; fz[i] = a[2] + 0.0;
-        tx[i] = a[3] + 0.0; ty[i] = a[4] + 0.0; tz[i] = a[5] + 0.0;
+        const std::size_t k = i - r;
+        fx[k] = a[0] + 0.0; fy[k] = a[1] + 0.0; fz[k] = a[2] + 0.0;
+        tx[k] = a[3] + 0.0; ty[k] = a[4] + 0.0; tz[k] = a[5] + 0.0;
       }
     } else {
-      for (std::size_t i = s0; i < s1; ++i) fx[i] = fy[i] = fz[i] = tx[i] = ty[i] = tz[i] = 0.0;
+      for (std::size_t i = s0; i < s1; ++i) fx[i - r] = fy[i - r] = fz[i - r] = tx[i - r] = ty[i - r] = tz[i - r] = 0.0;
     }
     if (in0) std::fill(B0 + 6 * s0, B0 + 6 * s1, 0.0);
     if (in1) std::fill(B1 + 6 * s0, B1 + 6 * s1, 0.0);
@@ -636,7 +643,7 @@ void Simulation::compute_forces() {
   y1_ = p_.y;
   z1_ = p_.z;
   for (int l = 0; l < kLanes; ++l) run_lane(l, true, true);
-  reduce_forces(0, n);
+  reduce_forces(0, n, particle_force_rows());
   finish_lanes();
   if (timing_) split_force_time(seconds_since(t_forces));
 }

@@ -209,8 +209,14 @@ class Simulation {
   // and check (the start of the next). Returns drift()'s answer.
   // Both half kicks and the drift of free particles [begin, end), in one pass (integrate()'s
   // fused pass where no particle is fixed).
+  // Forces and torques of particles [first, ...): p_'s own arrays (first = 0), or a chunk's.
+  struct ForceRows {
+    double *fx, *fy, *fz, *tx, *ty, *tz;
+    std::size_t first;
+  };
+  ForceRows particle_force_rows();
   int kick_kick_drift(std::size_t begin, std::size_t end, double half_dt, double dt, double limit2,
-                      double near_limit2);
+                      double near_limit2, const ForceRows& f);
   int integrate(std::size_t begin, std::size_t end, bool finish, bool start, double half_dt,
                 double dt, double cos_a, double sin_a, double limit2, double near_limit2);
   // Per thread, this step: kMovedSkin (a particle moved skin/2 since the rebuild: rebuild),
@@ -259,7 +265,7 @@ class Simulation {
   template <TangentialModel Model, bool Plain>
   void dispatch(Lane& out);
   void prepare_lanes();
-  void reduce_forces(std::size_t begin, std::size_t end);
+  void reduce_forces(std::size_t begin, std::size_t end, const ForceRows& out);
   void run_lane(int lane, bool diagnostics = true, bool new_near = false);
   void build_near(int lane);
   // The near lists hold the histories of their pairs while they are valid: written back before
