@@ -79,6 +79,19 @@ void CellList::bin(const Particles& p, double skin, const std::vector<std::uint8
       if (cell_of_[i] != UINT32_MAX) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
+  // Candidate tests per cell, as find_part makes them: its own pairs and those with the cells of
+  // its half stencil.
+  tests_before_.assign(ncell + 1, 0);
+  for (std::size_t c = 0; c < ncell; ++c) {
+    const std::uint64_t nc_here = start_[c + 1] - start_[c];
+    std::uint64_t tests = nc_here * (nc_here - (nc_here > 0 ? 1 : 0)) / 2;
+    if (nc_here > 0)
+      for_half_stencil(c, [&](std::size_t o) {
+        if (o != c) tests += nc_here * (start_[o + 1] - start_[o]);
+      });
+    tests_before_[c + 1] = tests_before_[c] + tests;
+  }
+
   // Positions and radii in cell order, so the inner loop reads contiguous memory; the test is
   // within()'s expression term by term ((x_i − x_j)² is the same number either way round).
   xs_.resize(counted); ys_.resize(counted); zs_.resize(counted); rs_.resize(counted);
@@ -90,58 +103,48 @@ void CellList::bin(const Particles& p, double skin, const std::vector<std::uint8
 }
 
 void CellList::find_part(double skin, int part, int parts, std::vector<Pair>& out) const {
-  // Part k takes the cells holding the k-th share of the particles (cells in index order); the
-  // half stencil reaches ahead into other parts' cells, read only.
+  // Part k takes the cells holding the k-th share of the candidate tests (cells in index order);
+  // the half stencil reaches ahead into other parts' cells, read only.
   out.clear();
   if (counted_ < 2) return;
-  const std::size_t* nc = nc_;
-  const std::size_t ncell = nc[0] * nc[1] * nc[2];
-  const std::size_t first = counted_ * static_cast<std::size_t>(part) / static_cast<std::size_t>(parts);
-  const std::size_t last = counted_ * static_cast<std::size_t>(part + 1) / static_cast<std::size_t>(parts);
-  // Cells [c_begin, c_end): those whose first particle lies in [first, last).
-  const std::size_t c_begin = static_cast<std::size_t>(std::lower_bound(start_.begin(), start_.begin() + ncell, first) - start_.begin());
-  const std::size_t c_end = part + 1 == parts ? ncell
-      : static_cast<std::size_t>(std::lower_bound(start_.begin(), start_.begin() + ncell, last) - start_.begin());
+  const std::size_t ncell = nc_[0] * nc_[1] * nc_[2];
+  const std::uint64_t total = tests_before_[ncell];
+  const auto cell_at = [&](int k) {  // the first cell with at least the k-th share before it
+    if (k == 0) return std::size_t{0};
+    if (k == parts) return ncell;
+    const std::uint64_t share = total * static_cast<std::uint64_t>(k) / static_cast<std::uint64_t>(parts);
+    return static_cast<std::size_t>(
+        std::lower_bound(tests_before_.begin(), tests_before_.begin() + ncell, share) - tests_before_.begin());
+  };
+  const std::size_t c_begin = cell_at(part), c_end = cell_at(part + 1);
   const double* __restrict xs = xs_.data();
   const double* __restrict ys = ys_.data();
   const double* __restrict zs = zs_.data();
   const double* __restrict rs = rs_.data();
   std::vector<std::uint32_t> hit;
   for (std::size_t c = c_begin; c < c_end; ++c) {
-        if (start_[c] == start_[c + 1]) continue;
-        const std::size_t cx = c % nc[0], cy = (c / nc[0]) % nc[1], cz = c / (nc[0] * nc[1]);
-        // Half of the 27-cell stencil: each pair of cells is visited once.
-        for (int dz = 0; dz <= 1; ++dz)
-          for (int dy = (dz ? -1 : 0); dy <= 1; ++dy)
-            for (int dx = ((dz || dy) ? -1 : 0); dx <= 1; ++dx) {
-              const long ox = static_cast<long>(cx) + dx, oy = static_cast<long>(cy) + dy,
-                         oz = static_cast<long>(cz) + dz;
-              if (ox < 0 || oy < 0 || ox >= static_cast<long>(nc[0]) ||
-                  oy >= static_cast<long>(nc[1]) || oz >= static_cast<long>(nc[2]))
-                continue;
-              const std::size_t o = (static_cast<std::size_t>(oz) * nc[1] +
-                                     static_cast<std::size_t>(oy)) * nc[0] +
-                                    static_cast<std::size_t>(ox);
-              const bool same = (o == c);
-              const std::uint32_t o1 = start_[o + 1];
-              if (hit.size() < o1 - start_[o]) hit.resize(o1 - start_[o]);
-              for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
-                const double xa = xs[a], ya = ys[a], za = zs[a], ra = rs[a];
-                // Branch-free: every candidate is written, the count moves on for a hit.
-                std::size_t nh = 0;
-                for (std::uint32_t b = same ? a + 1 : start_[o]; b < o1; ++b) {
-                  const double ddx = xa - xs[b], ddy = ya - ys[b], ddz = za - zs[b];
-                  const double reach = ra + rs[b] + skin;
-                  hit[nh] = b;
-                  nh += ddx * ddx + ddy * ddy + ddz * ddz < reach * reach ? 1 : 0;
-                }
-                const std::uint32_t i = order_[a];
-                for (std::size_t h = 0; h < nh; ++h) {
-                  const std::uint32_t j = order_[hit[h]];
-                  out.push_back({std::min(i, j), std::max(i, j)});
-                }
-              }
-            }
+    if (start_[c] == start_[c + 1]) continue;
+    for_half_stencil(c, [&](std::size_t o) {
+      const bool same = (o == c);
+      const std::uint32_t o1 = start_[o + 1];
+      if (hit.size() < o1 - start_[o]) hit.resize(o1 - start_[o]);
+      for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
+        const double xa = xs[a], ya = ys[a], za = zs[a], ra = rs[a];
+        // Branch-free: every candidate is written, the count moves on for a hit.
+        std::size_t nh = 0;
+        for (std::uint32_t b = same ? a + 1 : start_[o]; b < o1; ++b) {
+          const double ddx = xa - xs[b], ddy = ya - ys[b], ddz = za - zs[b];
+          const double reach = ra + rs[b] + skin;
+          hit[nh] = b;
+          nh += ddx * ddx + ddy * ddy + ddz * ddz < reach * reach ? 1 : 0;
+        }
+        const std::uint32_t i = order_[a];
+        for (std::size_t h = 0; h < nh; ++h) {
+          const std::uint32_t j = order_[hit[h]];
+          out.push_back({std::min(i, j), std::max(i, j)});
+        }
+      }
+    });
   }
 }
 

@@ -24,10 +24,30 @@ class CellList {
   // The same in parts, for threads: bin() once, then find_part(k, parts) for k < parts (each
   // into its own vector, in any order); the union of the parts, sorted, is find_pairs().
   void bin(const Particles& p, double skin, const std::vector<std::uint8_t>* include = nullptr);
+  // Part k takes a run of cells holding the k-th share of the candidate tests (a dense bottom
+  // and a loose top get equal work, not equal particles).
   void find_part(double skin, int part, int parts, std::vector<Pair>& out) const;
 
  private:
+  // f(o) for cell c itself and each cell o of its half stencil (13 of the 26 around it, so that
+  // each pair of cells is visited once), in a fixed order.
+  template <class F>
+  void for_half_stencil(std::size_t c, F&& f) const {
+    const std::size_t cx = c % nc_[0], cy = (c / nc_[0]) % nc_[1], cz = c / (nc_[0] * nc_[1]);
+    for (int dz = 0; dz <= 1; ++dz)
+      for (int dy = (dz ? -1 : 0); dy <= 1; ++dy)
+        for (int dx = ((dz || dy) ? -1 : 0); dx <= 1; ++dx) {
+          const long ox = static_cast<long>(cx) + dx, oy = static_cast<long>(cy) + dy,
+                     oz = static_cast<long>(cz) + dz;
+          if (ox < 0 || oy < 0 || ox >= static_cast<long>(nc_[0]) || oy >= static_cast<long>(nc_[1]) ||
+              oz >= static_cast<long>(nc_[2]))
+            continue;
+          f((static_cast<std::size_t>(oz) * nc_[1] + static_cast<std::size_t>(oy)) * nc_[0] +
+            static_cast<std::size_t>(ox));
+        }
+  }
   std::vector<std::uint32_t> cell_of_, start_, order_;
+  std::vector<std::uint64_t> tests_before_;  // candidate tests in cells [0, c): the parts' split
   std::vector<double> xs_, ys_, zs_, rs_;  // in cell order
   std::size_t nc_[3] = {0, 0, 0}, counted_ = 0;
 };
