@@ -18,6 +18,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include "median.hpp"
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -79,11 +81,6 @@ std::array<double, 2> block(std::size_t kib, int passes) {
   if (sink == 0.0) std::printf(" ");  // keep the reads
   const double lines = static_cast<double>(kib) * 1024 / 64 * passes;
   return {seconds[0] / lines, seconds[1] / lines};
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace

@@ -19,6 +19,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include "median.hpp"
+
 namespace {
 using Clock = std::chrono::steady_clock;
 
@@ -59,10 +61,6 @@ double run(int threads, int phases, int units, std::size_t doubles) {
   return t;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 }  // namespace
 
 int main(int argc, char** argv) {

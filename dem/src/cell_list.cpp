@@ -83,12 +83,14 @@ void CellList::bin(const Particles& p, double skin, const std::vector<std::uint8
   // its half stencil.
   tests_before_.assign(ncell + 1, 0);
   for (std::size_t c = 0; c < ncell; ++c) {
-    const std::uint64_t nc_here = start_[c + 1] - start_[c];
-    std::uint64_t tests = nc_here * (nc_here - (nc_here > 0 ? 1 : 0)) / 2;
-    if (nc_here > 0)
+    const std::uint64_t here = start_[c + 1] - start_[c];
+    std::uint64_t tests = 0;
+    if (here > 0) {
+      tests = here * (here - 1) / 2;
       for_half_stencil(c, [&](std::size_t o) {
-        if (o != c) tests += nc_here * (start_[o + 1] - start_[o]);
+        if (o != c) tests += here * (start_[o + 1] - start_[o]);
       });
+    }
     tests_before_[c + 1] = tests_before_[c] + tests;
   }
 

@@ -205,16 +205,16 @@ class Simulation {
   // fixed_here: some particle in [begin, end) may be fixed.
   int drift(std::size_t begin, std::size_t end, double dt, double cos_a, double sin_a, double limit2,
             double near_limit2, bool fixed_here);
-  // finish: reduce the lanes' forces and half kick (the end of a step); start: half kick, drift
-  // and check (the start of the next). Returns drift()'s answer.
-  // Both half kicks and the drift of free particles [begin, end), in one pass (integrate()'s
-  // fused pass where no particle is fixed).
   // Forces and torques of particles [first, ...): p_'s own arrays (first = 0), or a chunk's.
   struct ForceRows {
     double *fx, *fy, *fz, *tx, *ty, *tz;
     std::size_t first;
   };
   ForceRows particle_force_rows();
+  // finish: reduce the lanes' forces and half kick (the end of a step); start: half kick, drift
+  // and check (the start of the next). Returns drift()'s answer.
+  // Both half kicks and the drift of free particles [begin, end), in one pass (integrate()'s
+  // fused pass where no particle is fixed).
   int kick_kick_drift(std::size_t begin, std::size_t end, double half_dt, double dt, double limit2,
                       double near_limit2, const ForceRows& f);
   int integrate(std::size_t begin, std::size_t end, bool finish, bool start, double half_dt,
