@@ -1,8 +1,9 @@
 // What one cache line costs to move between the host's two cores (docs/performance.md,
-// "Session 16"). Two hosts of the same CPU model gave our two-thread step 0.85-0.88 and 0.97-1.0
-// parallel efficiency; the step moves about a thousand lines a step between the cores (the slab
-// both force lanes read, and its force buffer), so what a line costs to move is the host fact
-// that efficiency follows. Two measurements, medians of ROUNDS:
+// "Session 16"). Our two-thread step moves about a thousand lines a step between the cores (the
+// slab both force lanes read, and its forces), so this is a host fact to record beside a
+// two-thread measurement. (On session 16's host it moved between 50 and 240 ns a hand-off within
+// minutes, with the efficiency of short thread studies not following it.) Run it on a quiet
+// machine: it spins on both cores. Two measurements, medians of ROUNDS:
 //  - hand-off: a counter on one line, incremented by the two threads in turn; the time per
 //    increment is one transfer's latency, with nothing to overlap it.
 //  - block: one thread writes a block of KIB KiB, the other then sums it, in turn; the reader's
@@ -56,26 +57,26 @@ std::array<double, 2> block(std::size_t kib, int passes) {
 #pragma omp parallel num_threads(2) reduction(+ : sink)
   {
     const long me = omp_get_thread_num();
-    for (long k = 0; k < 2L * passes; ++k) {
+    // Turns alternate: thread 0 writes the block on even turns, thread 1 reads it on odd ones.
+    // Each thread waits only for its own turns, which the other cannot pass.
+    for (long k = me; k < 2L * passes; k += 2) {
       while (line.turn.load(std::memory_order_acquire) != k) {
       }
-      if ((k & 1) == me) {  // my turn: thread 0 writes the block, thread 1 then reads it
-        if (me == 0)
-          for (std::size_t i = 0; i < n; ++i) data[i] = static_cast<double>(k + i);
-        // Thread 0 reads what it has just written (its own cache), thread 1 what thread 0 wrote.
-        const auto t0 = Clock::now();
-        // One value a line, in four chains: the time is the lines' arrival, not the adds'.
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-        for (std::size_t i = 0; i + 31 < n; i += 32) {
-          s0 += data[i];
-          s1 += data[i + 8];
-          s2 += data[i + 16];
-          s3 += data[i + 24];
-        }
-        sink += s0 + s1 + s2 + s3;
-        seconds[me] += std::chrono::duration<double>(Clock::now() - t0).count();
-        line.turn.store(k + 1, std::memory_order_release);
+      if (me == 0)
+        for (std::size_t i = 0; i < n; ++i) data[i] = static_cast<double>(k + i);
+      // Thread 0 reads what it has just written (its own cache), thread 1 what thread 0 wrote.
+      const auto t0 = Clock::now();
+      // One value a line, in four chains: the time is the lines' arrival, not the adds'.
+      double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+      for (std::size_t i = 0; i + 31 < n; i += 32) {
+        s0 += data[i];
+        s1 += data[i + 8];
+        s2 += data[i + 16];
+        s3 += data[i + 24];
       }
+      sink += s0 + s1 + s2 + s3;
+      seconds[me] += std::chrono::duration<double>(Clock::now() - t0).count();
+      line.turn.store(k + 1, std::memory_order_release);
     }
   }
   if (sink == 0.0) std::printf(" ");  // keep the reads
