@@ -511,7 +511,7 @@ void Simulation::reduce_forces(std::size_t begin, std::size_t end, const ForceRo
         tx[k] = a[3] + 0.0; ty[k] = a[4] + 0.0; tz[k] = a[5] + 0.0;
       }
     } else {
-      for (std::size_t i = s0; i < s1; ++i) fx[i - r] = fy[i - r] = fz[i - r] = tx[i - r] = ty[i - r] = tz[i - r] = 0.0;
+      for (std::size_t k = s0 - r; k < s1 - r; ++k) fx[k] = fy[k] = fz[k] = tx[k] = ty[k] = tz[k] = 0.0;
     }
     if (in0) std::fill(B0 + 6 * s0, B0 + 6 * s1, 0.0);
     if (in1) std::fill(B1 + 6 * s0, B1 + 6 * s1, 0.0);

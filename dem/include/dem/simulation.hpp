@@ -211,12 +211,12 @@ class Simulation {
     std::size_t first;
   };
   ForceRows particle_force_rows();
-  // finish: reduce the lanes' forces and half kick (the end of a step); start: half kick, drift
-  // and check (the start of the next). Returns drift()'s answer.
   // Both half kicks and the drift of free particles [begin, end), in one pass (integrate()'s
-  // fused pass where no particle is fixed).
+  // fused pass where no particle is fixed), with their forces read from f.
   int kick_kick_drift(std::size_t begin, std::size_t end, double half_dt, double dt, double limit2,
                       double near_limit2, const ForceRows& f);
+  // finish: reduce the lanes' forces and half kick (the end of a step); start: half kick, drift
+  // and check (the start of the next). Returns drift()'s answer.
   int integrate(std::size_t begin, std::size_t end, bool finish, bool start, double half_dt,
                 double dt, double cos_a, double sin_a, double limit2, double near_limit2);
   // Per thread, this step: kMovedSkin (a particle moved skin/2 since the rebuild: rebuild),
