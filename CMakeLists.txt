@@ -48,14 +48,16 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-# Build provenance (git revision, flags) is regenerated on every build: dem/cmake/provenance.cmake.
+# Build provenance (git revision, flags) is regenerated on every build: dem/io/cmake/provenance.cmake.
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(TumblerTesting)
 
+add_subdirectory(h5)
 add_subdirectory(dem)
 add_subdirectory(reduced)
 add_subdirectory(verify)
+add_subdirectory(pipeline)
 add_subdirectory(app)
 
 if(TUMBLER_TESTS)
@@ -64,6 +66,4 @@ if(TUMBLER_TESTS)
   find_package(rapidcheck REQUIRED)
   add_subdirectory(tests)
 endif()
-if(NOT TUMBLER_FAST_TIER_ONLY)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)

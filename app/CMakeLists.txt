@@ -8,15 +8,9 @@ add_executable(tumbler
   cmd_predict.cpp
   cmd_bench.cpp
   cmd_compare_lammps.cpp
-  # the DEM -> reduced pipeline and the agreement study (docs/agreement.md)
-  agreement_settings.cpp
-  dem_result.cpp
-  window_prediction.cpp
-  pipeline.cpp
-  pipeline_report.cpp
   cmd_pipeline.cpp
   cmd_verify_agreement.cpp
 )
-target_link_libraries(tumbler PRIVATE dem reduced verify CLI11::CLI11 tumbler_warnings)
+target_link_libraries(tumbler PRIVATE pipeline dem_peers bench_throughput reduced verify CLI11::CLI11 tumbler_warnings)
 target_link_libraries(tumbler PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(tumbler PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

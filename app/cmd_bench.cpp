@@ -6,7 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "dem/bench.hpp"
+#include "bench/throughput.hpp"
 
 namespace app {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "dem/combine.hpp"
-#include "dem/pictures.hpp"
+#include "dem/tumbler/combine.hpp"
+#include "dem/io/pictures.hpp"
 
 namespace app {
 

@@ -1,12 +1,12 @@
 // `tumbler compare-lammps`: observables of our DEM beside LAMMPS's on the shared scene
-// (dem/compare_lammps.hpp, docs/performance.md "Physics beside LAMMPS").
+// (dem/peers/compare_lammps.hpp, docs/performance.md "Physics beside LAMMPS").
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
-#include "dem/compare_lammps.hpp"
+#include "dem/peers/compare_lammps.hpp"
 
 namespace app {
 

@@ -1,15 +1,17 @@
 // `tumbler pipeline CASE [--out DIR] [--quick]`: DEM run -> reduced predictions from the early and
-// late drift windows -> DIR/report.md (app/pipeline.hpp).
+// late drift windows -> DIR/report.md (pipeline/pipeline.hpp).
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
-#include "pipeline.hpp"
-#include "pipeline_report.hpp"
+#include "pipeline/pipeline.hpp"
+#include "pipeline/pipeline_report.hpp"
 
 namespace app {
+
+using namespace pipeline;
 
 void add_pipeline_command(CLI::App& root) {
   auto o = std::make_shared<PipelineOptions>();

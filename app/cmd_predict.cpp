@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "dem/provenance.hpp"
+#include "dem/io/provenance.hpp"
 #include "reduced/closure.hpp"
 #include "reduced/drift_table.hpp"
 #include "reduced/output.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "dem/run.hpp"
+#include "dem/tumbler/run.hpp"
 
 namespace app {
 

@@ -1,4 +1,14 @@
 # Benchmarks: their own targets, never run by ctest (speed lives here, not in tests).
+
+# The throughput driver of `tumbler bench` (named scenes, time split, memory per particle).
+add_library(bench_throughput src/throughput.cpp)
+target_include_directories(bench_throughput PUBLIC include)
+target_link_libraries(bench_throughput PUBLIC dem_peers PRIVATE tumbler_warnings)
+
+# The sanitizer preset builds only what the fast tier runs: the driver, not the benchmarks.
+if(TUMBLER_FAST_TIER_ONLY)
+  return()
+endif()
 find_package(benchmark REQUIRED)
 
 # Reduced model: one prediction on one core; a sweep of 1000 predictions on all cores.
@@ -8,7 +18,7 @@ target_link_libraries(reduced_bench PRIVATE reduced benchmark::benchmark tumbler
 # DEM kernels: one contact-law evaluation, a cell-list build and one step of the scaled scene
 # from the shared settled bed (../shared/peers, found from the source tree).
 add_executable(dem_kernels_bench dem_kernels_bench.cpp)
-target_link_libraries(dem_kernels_bench PRIVATE dem benchmark::benchmark tumbler_warnings)
+target_link_libraries(dem_kernels_bench PRIVATE dem bench_throughput benchmark::benchmark tumbler_warnings)
 target_compile_definitions(dem_kernels_bench PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Periodic re-sort: how fast a re-sorted run leaves the unsorted one, against seed-to-seed noise.

@@ -1,6 +1,7 @@
-// Are the host's two vCPUs two cores, or two hyperthreads of one (docs/performance.md,
-// "Session 11")? A VM's lscpu says "1 thread per core" either way. Each thread runs the same
-// fixed work, once alone and once beside the other; efficiency = T(1 thread) / T(2 threads).
+// Are the host's two vCPUs two cores, or two hyperthreads of one (docs/performance.md, its
+// opening paragraph; "How to reproduce each number": host probes)? A VM's lscpu says "1 thread
+// per core" either way. Each thread runs the same fixed work, once alone and once beside the
+// other; efficiency = T(1 thread) / T(2 threads).
 // Ten independent AVX2 multiply-add chains keep a core's FMA units busy: two hyperthreads of one
 // core share those units, so there the pair takes twice as long (efficiency ~0.5). One dependent
 // chain leaves the units mostly idle, waiting on latency, so it runs side by side at ~1 either way

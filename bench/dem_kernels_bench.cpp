@@ -8,11 +8,13 @@
 #include <stdexcept>
 #include <vector>
 
-#include "dem/bench.hpp"
-#include "dem/case.hpp"
-#include "dem/cell_list.hpp"
-#include "dem/contact_law.hpp"
-#include "dem/scene.hpp"
+#include "bench/throughput.hpp"
+#include "dem/peers/lammps_data.hpp"
+#include "dem/peers/shared_scene.hpp"
+#include "dem/tumbler/case.hpp"
+#include "dem/engine/cell_list.hpp"
+#include "dem/engine/contact/law.hpp"
+#include "dem/tumbler/scene.hpp"
 
 namespace {
 

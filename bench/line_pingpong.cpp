@@ -1,9 +1,9 @@
-// What one cache line costs to move between the host's two cores (docs/performance.md,
-// "Session 16"). Our two-thread step moves about a thousand lines a step between the cores (the
-// slab both force lanes read, and its forces), so this is a host fact to record beside a
-// two-thread measurement. (On session 16's host it moved between 50 and 240 ns a hand-off within
-// minutes, with the efficiency of short thread studies not following it.) Run it on a quiet
-// machine: it spins on both cores. Two measurements, medians of ROUNDS:
+// What one cache line costs to move between the host's two cores (docs/performance.md, "What limits
+// two threads on the shared scene"). Our two-thread step moves about a thousand lines a step
+// between the cores (the slab both force lanes read, and its forces), so this is a host fact to
+// record beside a two-thread measurement. (On one Zen 5 host it moved between 50 and 240 ns a
+// hand-off within minutes, with the efficiency of short thread studies not following it.) Run it on
+// a quiet machine: it spins on both cores. Two measurements, medians of ROUNDS:
 //  - hand-off: a counter on one line, incremented by the two threads in turn; the time per
 //    increment is one transfer's latency, with nothing to overlap it.
 //  - block: one thread writes a block of KIB KiB, the other then sums it, in turn; the reader's

@@ -1,15 +1,15 @@
-// The host's ceiling for two threads in lock step (docs/performance.md, "Session 10"). Both
-// threads do the same fixed work between barriers, as the DEM's two force lanes and two
-// integration shares do between the step's two barriers, but with nothing to balance: every
-// phase is the same loop over the same number of elements of a private array. On an ideal
+// The host's ceiling for two threads in lock step (docs/performance.md, "What limits two threads on
+// the shared scene"). Both threads do the same fixed work between barriers, as the DEM's two force
+// lanes and two integration shares do between the step's two barriers, but with nothing to balance:
+// every phase is the same loop over the same number of elements of a private array. On an ideal
 // machine the two threads then finish K phases in the time one thread takes for K phases, so
-// efficiency = T(1 thread, K phases) / T(2 threads, K phases each) = 1. What is lost comes from
-// the host: a vCPU descheduled for a while, another guest's load, a shared cache or frequency.
-// The phases take from 25 µs to 2 ms; the DEM's phases on the shared scene are about 30 µs
+// efficiency = T(1 thread, K phases) / T(2 threads, K phases each) = 1. What is lost comes from the
+// host: a vCPU descheduled for a while, another guest's load, a shared cache or frequency. The
+// phases take from 25 µs to 2 ms; the DEM's phases on the shared scene are about 30 µs
 // (integration) and 250 µs (forces) on two threads. Rounds alternate 1 and 2 threads; the table
 // gives medians over rounds. KIB > 4 streams a private array of that size instead, in SIMD and
-// without the chain: memory-bound work, as the DEM's is (its bed is 2.2 MB on the shared scene,
-// the L2 here 512 KiB a core), to see what the shared L3 and memory take.
+// without the chain: memory-bound work, as the DEM's is (its bed is 2.2 MB on the shared scene, the
+// L2 512 KiB a core on Zen 3), to see what the shared L3 and memory take.
 //   lockstep_floor [ROUNDS=7] [PHASES_MS=200] [KIB=4]   (PHASES_MS: wall time per measurement)
 #include <omp.h>
 

@@ -1,16 +1,16 @@
 // How fast a run with periodic re-sorting leaves the same run without (the order of the force
 // sums changes, so the trajectories part chaotically), against how far two seeds' observables
-// lie apart (docs/performance.md, session 4). The CI-tier scene: R = 2.5 cm, 30 % fill, 15 rpm,
-// Δt_c = 5e-4 s, Δt = Δt_c/20, smooth wall.
+// lie apart (docs/performance.md, "How the fast path works, and why"). The CI-tier scene:
+// R = 2.5 cm, 30 % fill, 15 rpm, Δt_c = 5e-4 s, Δt = Δt_c/20, smooth wall.
 //   resort_divergence [STEPS=10000] [EVERY=2000] [PRINT=1000]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
-#include "dem/analysis.hpp"
-#include "dem/filling.hpp"
-#include "dem/scene.hpp"
+#include "dem/analysis/analysis.hpp"
+#include "dem/tumbler/filling.hpp"
+#include "dem/tumbler/scene.hpp"
 
 namespace {
 dem::Case ci_case() {

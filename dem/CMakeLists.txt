@@ -1,46 +1,76 @@
-add_library(dem
-  src/contact_law.cpp
-  src/particles.cpp
-  src/walls.cpp
-  src/cell_list.cpp
-  src/simulation.cpp
-  src/simulation_forces.cpp
-  src/simulation_order.cpp
-  # the tumbler scene
-  src/rough_wall.cpp
-  src/filling.cpp
-  src/scene.cpp
-  src/analysis.cpp
-  src/run.cpp
-  src/combine.cpp
-  src/drift.cpp
-  src/bench.cpp
-  src/median_interval.cpp
-  src/lammps_dump.cpp
-  src/observables.cpp
-  src/compare_lammps.cpp
-  # I/O: case files, provenance, run file, pictures
-  src/case_reader.cpp
-  src/case_file.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/provenance.cpp
-  src/h5_util.cpp
-  src/run_file.cpp
-  src/run_file_reader.cpp
-  src/xdmf.cpp
-  src/png_io.cpp
-  src/pictures.cpp
-  src/plots.cpp
-)
-target_include_directories(dem PUBLIC include)
-target_link_libraries(dem PUBLIC OpenMP::OpenMP_CXX PRIVATE tumbler_warnings tomlplusplus::tomlplusplus PNG::PNG)
-if(TARGET HDF5::HDF5)
-  target_link_libraries(dem PRIVATE HDF5::HDF5)
-else()
-  target_include_directories(dem SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
-  target_link_libraries(dem PRIVATE ${HDF5_C_LIBRARIES})
-endif()
+# The DEM in layers; each arrow points down, and a layer sees only the headers of the layers it
+# links (every layer's headers live under its own include/ folder):
+#   peers    -> tumbler                    LAMMPS readers, the comparison with LAMMPS
+#   tumbler  -> io, analysis               the case, filling, rough wall, scene, the run driver
+#   io       -> engine                     HDF5 run files, XDMF, PNG pictures and plots, provenance
+#   analysis -> engine                     segregation index, profiles, observables, drift
+#   engine                                 particles, contact law, walls, search, integration
+# docs/architecture.md draws them.
 
-# Provenance (dem/provenance.hpp): regenerated on every build so the git revision is current.
+function(dem_layer name)
+  add_library(dem_${name} ${ARGN})
+  target_include_directories(dem_${name} PUBLIC ${name}/include)
+  target_link_libraries(dem_${name} PRIVATE tumbler_warnings)
+endfunction()
+
+dem_layer(engine
+  engine/src/contact/law.cpp
+  engine/src/particles.cpp
+  engine/src/walls.cpp
+  engine/src/cell_list.cpp
+  engine/src/simulation.cpp
+  engine/src/simulation_forces.cpp
+  engine/src/simulation_order.cpp
+  engine/src/step_schedule.cpp
+)
+target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX)
+
+dem_layer(io
+  ${CMAKE_CURRENT_BINARY_DIR}/provenance.cpp
+  io/src/run_file.cpp
+  io/src/run_file_reader.cpp
+  io/src/xdmf.cpp
+  io/src/png_io.cpp
+  io/src/pictures.cpp
+  io/src/plots.cpp
+)
+target_link_libraries(dem_io PUBLIC dem_engine h5 PRIVATE PNG::PNG)
+
+dem_layer(analysis
+  analysis/src/analysis.cpp
+  analysis/src/observables.cpp
+  analysis/src/drift.cpp
+  analysis/src/trajectories.cpp
+  analysis/src/median_interval.cpp
+)
+target_link_libraries(dem_analysis PUBLIC dem_engine)
+
+dem_layer(tumbler
+  tumbler/src/case_reader.cpp
+  tumbler/src/case_file.cpp
+  tumbler/src/filling.cpp
+  tumbler/src/rough_wall.cpp
+  tumbler/src/scene.cpp
+  tumbler/src/run.cpp
+  tumbler/src/run_checkpoint.cpp
+  tumbler/src/combine.cpp
+  tumbler/src/trajectory_output.cpp
+)
+target_link_libraries(dem_tumbler PUBLIC dem_io dem_analysis PRIVATE tomlplusplus::tomlplusplus)
+
+dem_layer(peers
+  peers/src/lammps_data.cpp
+  peers/src/lammps_dump.cpp
+  peers/src/shared_scene.cpp
+  peers/src/compare_lammps.cpp
+)
+target_link_libraries(dem_peers PUBLIC dem_tumbler)
+
+# Everything above, for the tests.
+add_library(dem INTERFACE)
+target_link_libraries(dem INTERFACE dem_peers)
+
+# Provenance (dem/io/provenance.hpp): regenerated on every build so the git revision is current.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _dem_config)
 set(_dem_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_dem_config}} -std=c++${CMAKE_CXX_STANDARD}")
 if(TUMBLER_FMA)
@@ -59,10 +89,7 @@ add_custom_target(dem_provenance
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
           -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/provenance.cpp "-DBUILD_TYPE=${CMAKE_BUILD_TYPE}"
           "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" "-DFLAGS=${_dem_flags}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/provenance.cmake
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/io/cmake/provenance.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/provenance.cpp
   COMMENT "Recording build provenance" VERBATIM)
-add_dependencies(dem dem_provenance)
-
-# Averaged trajectories (paper Figs. 9, 10) beside the drift tracker.
-target_sources(dem PRIVATE src/trajectories.cpp src/trajectory_output.cpp)
+add_dependencies(dem_io dem_provenance)

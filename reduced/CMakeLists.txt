@@ -4,7 +4,6 @@ add_library(reduced
   src/geometry.cpp
   src/drift_table.cpp
   src/drift_table_hdf5.cpp
-  src/hdf5_util.cpp
   src/closure.cpp
   src/transport.cpp
   src/discretisation.cpp
@@ -18,13 +17,7 @@ add_library(reduced
   src/plot.cpp
 )
 target_include_directories(reduced PUBLIC include)
-if(TARGET hdf5::hdf5)
-  set(TUMBLER_HDF5_TARGET hdf5::hdf5)
-else()
-  set(TUMBLER_HDF5_TARGET ${HDF5_C_LIBRARIES})
-  target_include_directories(reduced SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
-endif()
 target_link_libraries(reduced
   PUBLIC SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixband_shared
          SUNDIALS::sunlinsolband_shared
-  PRIVATE GSL::gsl ${TUMBLER_HDF5_TARGET} tumbler_warnings)
+  PRIVATE GSL::gsl h5 tumbler_warnings)

@@ -1,7 +1,5 @@
-# The front end's agreement-study helpers (app/), compiled into the test directly.
-tumbler_gtest(app_agreement_test SOURCES agreement_test.cpp ${CMAKE_SOURCE_DIR}/app/agreement_settings.cpp
-  ${CMAKE_SOURCE_DIR}/app/dem_result.cpp LIBS dem tomlplusplus::tomlplusplus LABEL fast TIMEOUT 60)
-target_include_directories(app_agreement_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
+# The agreement study's settings and DEM-result reading (pipeline/).
+tumbler_gtest(app_agreement_test SOURCES agreement_test.cpp LIBS pipeline dem LABEL fast TIMEOUT 60)
 target_compile_definitions(app_agreement_test PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The pipeline's quick mode on a tiny smooth scene (about 1 min on 2 cores), and the agreement

@@ -9,4 +9,4 @@ tumbler_cli_test(compare_lammps_bad_every ARGS compare-lammps --lammps-dump none
 set_tests_properties(compare_lammps_bad_every PROPERTIES PASS_REGULAR_EXPRESSION "--every = 3e-06: must be a whole number of time steps")
 tumbler_cli_test(compare_lammps_missing_dump ARGS compare-lammps --lammps-dump /nonexistent/physics.dump LABEL fast TIMEOUT 30)
 set_tests_properties(compare_lammps_missing_dump PROPERTIES PASS_REGULAR_EXPRESSION "cannot open the dump '/nonexistent/physics.dump'")
-tumbler_gtest(bench_bed_test SOURCES bench_bed_test.cpp LIBS dem LABEL fast TIMEOUT 120)
+tumbler_gtest(bench_bed_test SOURCES bench_bed_test.cpp LIBS dem bench_throughput LABEL fast TIMEOUT 120)

@@ -1,4 +1,4 @@
-// `tumbler bench --save-bed` / `--bed` (dem/bench.hpp): a settled bed saved by one bench run
+// `tumbler bench --save-bed` / `--bed` (bench/throughput.hpp): a settled bed saved by one bench run
 // starts the next one with the same particles, so the cost-against-N series can settle its large
 // beds once and measure them later (scripts/bench-scaling.sh).
 #include <gtest/gtest.h>
@@ -6,9 +6,11 @@
 #include <sstream>
 
 #include "../io/temp_dir.hpp"
-#include "dem/bench.hpp"
-#include "dem/case.hpp"
-#include "dem/scene.hpp"
+#include "bench/throughput.hpp"
+#include "dem/peers/lammps_data.hpp"
+#include "dem/peers/shared_scene.hpp"
+#include "dem/tumbler/case.hpp"
+#include "dem/tumbler/scene.hpp"
 
 namespace {
 

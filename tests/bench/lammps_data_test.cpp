@@ -1,5 +1,5 @@
-// The LAMMPS data-file reader of `tumbler bench` (dem/bench.hpp): the shared settled bed is read
-// as LAMMPS wrote it. Speed is never asserted here.
+// The LAMMPS data-file reader of `tumbler bench` (dem/peers/lammps_data.hpp): the shared settled
+// bed is read as LAMMPS wrote it. Speed is never asserted here.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,8 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/bench.hpp"
-#include "dem/filling.hpp"
+#include "dem/peers/lammps_data.hpp"
+#include "dem/peers/shared_scene.hpp"
+#include "dem/tumbler/filling.hpp"
 
 namespace {
 

@@ -1,7 +1,7 @@
-// The LAMMPS dump reader (dem/lammps_dump.hpp) on hand-written dumps with exact values, its
+// The LAMMPS dump reader (dem/peers/lammps_dump.hpp) on hand-written dumps with exact values, its
 // error messages on bad input, and that a configuration's observables come out the same whether
-// computed from the Particles directly or from its dump (dem/observables.hpp): the guarantee
-// `tumbler compare-lammps` rests on.
+// computed from the Particles directly or from its dump (dem/analysis/observables.hpp): the
+// guarantee `tumbler compare-lammps` rests on.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "dem/filling.hpp"
-#include "dem/lammps_dump.hpp"
-#include "dem/observables.hpp"
+#include "dem/tumbler/filling.hpp"
+#include "dem/peers/lammps_dump.hpp"
+#include "dem/analysis/observables.hpp"
 
 namespace {
 

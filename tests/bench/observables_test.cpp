@@ -1,5 +1,5 @@
-// Block means and standard errors (dem/observables.hpp), the comparison of two series, and the
-// option checks of `tumbler compare-lammps` (dem/compare_lammps.hpp).
+// Block means and standard errors (dem/analysis/observables.hpp), the comparison of two series, and
+// the option checks of `tumbler compare-lammps` (dem/peers/compare_lammps.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "dem/compare_lammps.hpp"
-#include "dem/observables.hpp"
+#include "dem/peers/compare_lammps.hpp"
+#include "dem/analysis/observables.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "dem/cell_list.hpp"
+#include "dem/engine/cell_list.hpp"
 #include "generators.hpp"
 
 RC_GTEST_PROP(CellList, FindsExactlyTheBruteForcePairs, ()) {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "dem/contact_law.hpp"
-#include "dem/simulation.hpp"
+#include "dem/engine/contact/law.hpp"
+#include "dem/engine/simulation.hpp"
 #include "generators.hpp"
 
 using dem::Vec3;

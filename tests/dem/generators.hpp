@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "dem/particles.hpp"
-#include "dem/vec3.hpp"
+#include "dem/engine/particles.hpp"
+#include "dem/engine/vec3.hpp"
 
 namespace testgen {
 

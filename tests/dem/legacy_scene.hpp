@@ -3,7 +3,7 @@
 // pre-resort code (commit 0483c58), see make_legacy_checkpoint.cpp.
 #pragma once
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 
 namespace legacy {
 

@@ -4,7 +4,7 @@
 //   -Idem/include -Itests/dem make_legacy_checkpoint.cpp libdem.a -lpng; run with tests/dem/data.
 #include <fstream>
 #include "legacy_scene.hpp"
-#include "dem/binary_io.hpp"
+#include "dem/engine/binary_io.hpp"
 int main(int, char** argv) {
   auto sim = legacy::scene();
   sim.run(3000);

@@ -1,6 +1,7 @@
 // The benchmarks' interval for a median: exact coverages, the choice of k, and the coverage
-// itself checked by drawing (docs/performance.md, session 11).
-#include "dem/median_interval.hpp"
+// itself checked by drawing (the `--thread-study` interval of docs/performance.md, "How to
+// reproduce each number").
+#include "dem/analysis/median_interval.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

@@ -10,7 +10,7 @@
 #include <random>
 #include <sstream>
 
-#include "dem/binary_io.hpp"
+#include "dem/engine/binary_io.hpp"
 #include "legacy_scene.hpp"
 
 namespace {

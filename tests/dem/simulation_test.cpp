@@ -6,7 +6,7 @@
 #include <cmath>
 #include <functional>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 
 using dem::Vec3;
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "case_text.hpp"
-#include "dem/case.hpp"
+#include "dem/tumbler/case.hpp"
 #include "temp_dir.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "case_text.hpp"
-#include "dem/case.hpp"
+#include "dem/tumbler/case.hpp"
 
 namespace {
 

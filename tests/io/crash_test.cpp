@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "dem/provenance.hpp"
-#include "dem/run_file.hpp"
+#include "dem/io/provenance.hpp"
+#include "dem/io/run_file.hpp"
 #include "temp_dir.hpp"
 
 namespace {

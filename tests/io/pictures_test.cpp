@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "dem/pictures.hpp"
+#include "dem/io/pictures.hpp"
 #include "temp_dir.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <regex>
 #include <sstream>
 
-#include "dem/run_file.hpp"
+#include "dem/io/run_file.hpp"
 #include "temp_dir.hpp"
 
 namespace {

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <map>
 
-#include "dem/case.hpp"
-#include "dem/rough_wall.hpp"
-#include "dem/scene.hpp"
+#include "dem/tumbler/case.hpp"
+#include "dem/tumbler/rough_wall.hpp"
+#include "dem/tumbler/scene.hpp"
 
 namespace {
 

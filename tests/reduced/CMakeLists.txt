@@ -43,16 +43,7 @@ if(TARGET tumbler)
     verify reduced --inject-fault no-such-fault)
 endif()
 
-if(TARGET hdf5::hdf5)
-  set(REDUCED_TEST_HDF5 hdf5::hdf5)
-else()
-  set(REDUCED_TEST_HDF5 ${HDF5_C_LIBRARIES})
-endif()
-tumbler_gtest(reduced_output_test SOURCES output_test.cpp LIBS reduced ${REDUCED_TEST_HDF5}
-  LABEL fast TIMEOUT 120)
-if(NOT TARGET hdf5::hdf5)
-  target_include_directories(reduced_output_test SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
-endif()
+tumbler_gtest(reduced_output_test SOURCES output_test.cpp LIBS reduced h5 LABEL fast TIMEOUT 120)
 
 if(TARGET tumbler)
   # The HDF5 form of the same table (group /drift) must give the same prediction as the CSV one.

@@ -14,7 +14,7 @@ add_test(NAME scene_resume_while_settling
 set_tests_properties(scene_resume_while_settling PROPERTIES LABELS verify TIMEOUT 600
   ENVIRONMENT KILL_WHILE_SETTLING=1)
 # --stop-after 0.25 s, a few stops in each phase as a study makes them (the rotation takes about
-# 1 s of wall time here: 1 s, the value until session 15, stopped it on slower code only), and
+# 1 s of wall time, so a stop after 1 s would fall inside it on slower code only), and
 # 1e-4 s: a stop at every chunk point of the settle and of the rotation, the first one before the
 # rotation's first sample.
 foreach(stop 0.25 0.0001)

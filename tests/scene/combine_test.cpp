@@ -4,9 +4,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "dem/case.hpp"
-#include "dem/combine.hpp"
-#include "dem/run_file.hpp"
+#include "dem/tumbler/case.hpp"
+#include "dem/tumbler/combine.hpp"
+#include "dem/io/run_file.hpp"
 
 namespace {
 std::string fake_run(const std::string& dir, std::uint64_t seed, double offset, double i_inf, double radius = 0.035,

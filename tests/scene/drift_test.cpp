@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "dem/drift.hpp"
-#include "dem/filling.hpp"
+#include "dem/analysis/drift.hpp"
+#include "dem/tumbler/filling.hpp"
 
 using dem::Vec3;
 

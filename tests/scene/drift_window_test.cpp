@@ -10,9 +10,9 @@
 #include <random>
 #include <sstream>
 
-#include "dem/binary_io.hpp"
-#include "dem/drift.hpp"
-#include "dem/filling.hpp"
+#include "dem/engine/binary_io.hpp"
+#include "dem/analysis/drift.hpp"
+#include "dem/tumbler/filling.hpp"
 
 using dem::Vec3;
 

@@ -7,9 +7,9 @@
 #include <numeric>
 #include <random>
 
-#include "dem/drift.hpp"
-#include "dem/filling.hpp"
-#include "dem/trajectories.hpp"
+#include "dem/analysis/drift.hpp"
+#include "dem/tumbler/filling.hpp"
+#include "dem/analysis/trajectories.hpp"
 
 namespace {
 constexpr double kOmega = 1.5707963, kR = 0.035;

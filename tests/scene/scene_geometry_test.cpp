@@ -8,12 +8,14 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <sstream>
 #include <tuple>
 
-#include "dem/analysis.hpp"
-#include "dem/filling.hpp"
-#include "dem/rough_wall.hpp"
-#include "dem/run.hpp"
+#include "dem/analysis/analysis.hpp"
+#include "dem/tumbler/filling.hpp"
+#include "dem/tumbler/rough_wall.hpp"
+#include "dem/tumbler/run.hpp"
+#include "dem/tumbler/scene.hpp"
 #include "reduced/geometry.hpp"
 
 using dem::Vec3;
@@ -177,6 +179,71 @@ TEST(FillingAndSurface, LooseBedHasTheCaseCountsAndTheFillFormulaInverts) {
   for (std::size_t i = 0; i < bed.size(); ++i) ASSERT_LT(norm(bed.position(i)) + bed.radius[i], c.radius);
   for (double f : {0.1, 0.3, 0.5, 0.7})
     EXPECT_NEAR(dem::fill_below(reduced::make_bed(0.035, f).surface_height, 0.035), f, 1e-9);
+}
+
+namespace {
+// The largest overlap of two particles i < j with j >= from, over the smaller diameter (brute force).
+double largest_relative_overlap(const dem::Particles& p, std::size_t from) {
+  double worst = 0;
+  for (std::size_t j = from; j < p.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i) {
+      const double reach = p.radius[i] + p.radius[j];
+      const double d = norm(p.position(i) - p.position(j));
+      if (d < reach) worst = std::max(worst, (reach - d) / (2.0 * std::min(p.radius[i], p.radius[j])));
+    }
+  return worst;
+}
+}  // namespace
+
+TEST(FillingAndSurface, PouringGivesTheOneStageBedWhereThatFits) {
+  dem::Case c;
+  c.radius = 0.035;
+  std::ostringstream log;
+  const dem::Particles a = dem::fill_loose_bed(c, 3);
+  const dem::PouredBed b = dem::pour_loose_bed(c, 3, log);
+  ASSERT_EQ(a.size(), b.bed.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.x[i], b.bed.x[i]);
+    ASSERT_EQ(a.y[i], b.bed.y[i]);
+    ASSERT_EQ(a.z[i], b.bed.z[i]);
+    ASSERT_EQ(a.radius[i], b.bed.radius[i]);
+    ASSERT_EQ(a.species[i], b.bed.species[i]);
+  }
+  EXPECT_EQ(b.stage_starts.size(), 1u);
+  EXPECT_EQ(log.str(), "");
+}
+
+TEST(FillingAndSurface, PouringPlacesAFillThatDoesNotFitAtOnce) {
+  // The paper's highest fill, 60 %, with the 15 % surplus that is trimmed once settled: about
+  // 2,200 blocks where some 1,700 fit at once at R = 3.5 cm.
+  dem::Case c;
+  c.radius = 0.035;
+  c.fill = 0.6;
+  c.trim_to_fill = true;
+  c.contact.collision_time = 2e-4;
+  c.dt_ratio = 10;
+  EXPECT_THROW(dem::fill_loose_bed(c, 1), std::invalid_argument);
+  std::ostringstream log;
+  const dem::PouredBed poured = dem::pour_loose_bed(c, 1, log);
+  const dem::Particles& bed = poured.bed;
+  ASSERT_GE(poured.stage_starts.size(), 2u);
+  EXPECT_NE(log.str().find("poured the loose bed in stages of"), std::string::npos) << log.str();
+  const auto n = dem::bed_counts(c);
+  std::size_t small = 0, large = 0;
+  for (std::size_t i = 0; i < bed.size(); ++i) {
+    (bed.species[i] == dem::kLarge ? large : small)++;
+    // Inside, up to the press of the soft contact (10 x the collision time) against the wall:
+    // the lower stages are taken at rest after one fall time, as settle()'s soft stage leaves a
+    // bed (overlaps of up to about a fifth of a small diameter), and settle() stiffens it.
+    ASSERT_LT(norm(bed.position(i)) + bed.radius[i], c.radius + 0.25 * c.small.diameter) << "particle " << i;
+  }
+  EXPECT_EQ(small, n.small);
+  EXPECT_EQ(large, n.large);
+  // Each stage goes in clear of the bed below it and of itself: no overlap involving its particles
+  // (those of the stages below rest on each other with the soft contact's overlaps).
+  EXPECT_EQ(largest_relative_overlap(bed, poured.stage_starts.back()), 0.0);
+  for (std::size_t i = poured.stage_starts.back(); i < bed.size(); ++i)
+    ASSERT_LT(norm(bed.position(i)) + bed.radius[i], c.radius);
 }
 
 namespace {

@@ -15,10 +15,10 @@
 #include <tuple>
 #include <sstream>
 
-#include "dem/analysis.hpp"
-#include "dem/filling.hpp"
-#include "dem/run.hpp"
-#include "dem/scene.hpp"
+#include "dem/analysis/analysis.hpp"
+#include "dem/tumbler/filling.hpp"
+#include "dem/tumbler/run.hpp"
+#include "dem/tumbler/scene.hpp"
 
 namespace {
 
@@ -202,7 +202,7 @@ TEST(TumblerScene, AMonitorStopsTheRunWithADiagnosticAndKeepsTheLastGoodCheckpoi
   // that checkpoint (without the sabotage) then runs to the end. The escape is through a rough
   // wall, which holds nothing beyond its particles: a smooth wall pushes a particle back from
   // wherever it is (with the paper's contact, a particle sent at 1000 m/s came back before the
-  // next sample and the run ended normally, 2026-12-17).
+  // next sample and the run ended normally).
   const auto dir = std::filesystem::temp_directory_path() / ("tumbler-monitor-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   using Sabotage = dem::RunOptions::Sabotage;
@@ -244,8 +244,8 @@ TEST(TumblerScene, AMonitorStopsTheRunWithADiagnosticAndKeepsTheLastGoodCheckpoi
 }
 
 TEST(TumblerScene, TrajectoryIsBitIdenticalOnOneAndTwoThreads) {
-  // The force sums run in fixed lanes (dem/simulation.hpp), so the thread count cannot change
-  // the order of any floating-point sum.
+  // The force sums run in fixed lanes (dem/engine/simulation.hpp), so the thread count cannot
+  // change the order of any floating-point sum.
   auto c = ci_case(dem::WallKind::rough);
   std::vector<dem::Particles> ends;
   for (int threads : {1, 2}) {
@@ -293,7 +293,7 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalWithAndWithoutTheFusedIntegration) {
 TEST(TumblerScene, TrajectoryIsBitIdenticalForAnySkin) {
   // The skin changes only which non-touching pairs are listed and when the list is rebuilt; the
   // lanes split the particles, not the list, so no floating-point sum may change (a split at
-  // half the pair list, as before session 4, fails this on both walls).
+  // half the pair list instead fails this on both walls).
   for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
     auto c = ci_case(wall);
     std::vector<dem::Particles> ends;
@@ -311,12 +311,12 @@ TEST(TumblerScene, TrajectoryIsBitIdenticalForAnySkin) {
 }
 
 TEST(TumblerScene, TrajectoryIsBitIdenticalForAnyNearSkin) {
-  // The force loop reads only each lane's near list (dem/simulation.hpp); a pair left out must
-  // stay apart until the next near build (else the trajectory changes), and a pair that holds a
-  // history must stay in (else its spring energy is dropped at another step: the ledger
-  // changes). A near skin of 2 % of the skin is built many times more often than one equal to
-  // the skin. A near check that trips at 4.5 near skins instead of 0.45 fails the trajectory
-  // on both walls; held histories left out fail the ledger.
+  // The force loop reads only each lane's near list (dem/engine/simulation.hpp); a pair left out
+  // must stay apart until the next near build (else the trajectory changes), and a pair that holds
+  // a history must stay in (else its spring energy is dropped at another step: the ledger changes).
+  // A near skin of 2 % of the skin is built many times more often than one equal to the skin. A
+  // near check that trips at 4.5 near skins instead of 0.45 fails the trajectory on both walls;
+  // held histories left out fail the ledger.
   for (auto wall : {dem::WallKind::smooth, dem::WallKind::rough}) {
     auto c = ci_case(wall);
     c.skin = 0.8e-3;

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `tumbler run --stop-after S`, resumed with --resume --stop-after S until the run completes,
 # must end bit for bit where one uninterrupted run ends; it must stop while settling as well as
-# while rotating (a bed too big for one session settles in chunks: scripts/settle-bed.sh), and
-# every stopped run must leave a checkpoint and no file that looks complete.
+# while rotating (a bed too big to settle in one sitting settles in chunks:
+# scripts/settle-bed.sh), and every stopped run must leave a checkpoint and no file that looks
+# complete.
 # Usage: stop_after_resume.sh TUMBLER CASE [STOP_SECONDS]   (default 1; CASE settles for seconds)
 set -euo pipefail
 tumbler=$1 case=$2 stop=${3:-1}

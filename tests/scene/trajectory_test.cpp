@@ -10,10 +10,10 @@
 #include <random>
 #include <sstream>
 
-#include "dem/analysis.hpp"
-#include "dem/binary_io.hpp"
-#include "dem/filling.hpp"
-#include "dem/trajectories.hpp"
+#include "dem/analysis/analysis.hpp"
+#include "dem/engine/binary_io.hpp"
+#include "dem/tumbler/filling.hpp"
+#include "dem/analysis/trajectories.hpp"
 
 using dem::Vec3;
 

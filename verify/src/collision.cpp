@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 
 namespace verify {
 
@@ -90,7 +90,7 @@ CollisionResult collide(const CollisionSetup& c) {
   set.gravity = {};
   set.friction = c.mu;
   set.skin = 0.1 * std::min(r1, pair ? r2 : r1);
-  dem::Simulation sim(std::move(p), c.contact, set);
+  dem::Simulation sim(std::move(p), dem::ContactLaw(c.contact, c.faults), set);
   if (c.target == Target::flat_wall)
     sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {0, c.wall_speed, 0}, c.mu});
   else if (c.target == Target::sphere_wall)

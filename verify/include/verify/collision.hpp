@@ -3,7 +3,7 @@
 // approach is timed so that contact starts at a chosen phase within a step.
 #pragma once
 
-#include "dem/contact_law.hpp"
+#include "dem/engine/contact/law.hpp"
 
 namespace verify {
 
@@ -23,6 +23,7 @@ struct CollisionSetup {
   double wall_speed = 0.0;       // tangential surface speed of the wall [m/s] (sphere: ω R)
   double sphere_radius = 0.035;  // for Target::sphere_wall
   dem::ContactParameters contact;
+  dem::Faults faults;            // verification hook: injected physics faults (none by default)
 };
 
 struct CollisionResult {

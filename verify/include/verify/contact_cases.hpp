@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <vector>
 
-#include "dem/contact_law.hpp"
+#include "dem/engine/contact/law.hpp"
 #include "verify/report.hpp"
 
 namespace verify {

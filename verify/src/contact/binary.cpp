@@ -62,7 +62,7 @@ void binary_collision_cases(Report& r, const ContactOptions& o) {
       s.d1 = d[0];
       s.d2 = d[1];
       s.contact.restitution = e;
-      s.contact.faults = o.faults;
+      s.faults = o.faults;
       s.dt_ratio = 50.0;
       const auto st = over_phases(s, o.phases, e, s.contact.collision_time);
       const std::string at = label(e, d[0], d[1]);
@@ -85,7 +85,7 @@ void binary_collision_cases(Report& r, const ContactOptions& o) {
     CollisionSetup s;
     s.contact.restitution = e;
     s.contact.clamp_attraction = true;
-    s.contact.faults = o.faults;
+    s.faults = o.faults;
     const auto ref = clamped_reference(e, s.contact.collision_time);
     const auto st = over_phases(s, o.phases, ref.restitution, ref.duration);
     const double le = std::fabs(std::log(e));

@@ -17,7 +17,7 @@ std::vector<ConvergenceRow> convergence_study(double e, int phases, const dem::F
     for (int k = 0; k < phases; ++k) {
       CollisionSetup s;
       s.contact.restitution = e;
-      s.contact.faults = faults;
+      s.faults = faults;
       s.dt_ratio = ratio;
       s.onset_phase = (k + 0.5) / phases;
       const auto r = collide(s);

@@ -7,7 +7,7 @@
 #include <random>
 #include <string>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "verify/collision.hpp"
 #include "verify/contact_cases.hpp"
 
@@ -30,13 +30,12 @@ GasResult elastic_gas(int n, double dt_ratio, long steps, const dem::Faults& fau
   }
   dem::ContactParameters cp;
   cp.restitution = 1.0;
-  cp.faults = faults;
   dem::SimulationSettings s;
   s.dt = cp.collision_time / dt_ratio;
   s.gravity = {};
   s.friction = 0.0;
   s.skin = 0.2 * rad;
-  dem::Simulation sim(std::move(p), cp, s);
+  dem::Simulation sim(std::move(p), dem::ContactLaw(cp, faults), s);
   sim.add_wall(dem::SphereWall{{0, 0, 0}, R, 0.0, 0.0});
   const double e0 = sim.mechanical_energy();
   GasResult g{dt_ratio, 0.0, 0.0, 0};
@@ -62,7 +61,7 @@ void energy_cases(Report& r, const ContactOptions& o) {
       s.mu = 0.0;
       s.angle_deg = t == Target::flat_wall ? 30.0 : 0.0;
       s.contact.restitution = e;
-      s.contact.faults = o.faults;
+      s.faults = o.faults;
       const auto c = collide(s);
       const double lost = c.kinetic_before - c.kinetic_after;
       const double ref = (1.0 - c.restitution * c.restitution) * c.normal_kinetic_before;
@@ -85,7 +84,7 @@ void energy_cases(Report& r, const ContactOptions& o) {
             s.angle_deg = psi;
             s.spin = 200.0;
             s.contact.restitution = e;
-            s.contact.faults = o.faults;
+            s.faults = o.faults;
             const auto c = collide(s);
             dash = std::max(dash, c.dashpot_work / c.kinetic_before);
             fric = std::max(fric, c.tangential_work / c.kinetic_before);

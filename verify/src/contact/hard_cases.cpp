@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "verify/collision.hpp"
 #include "verify/contact_cases.hpp"
 
@@ -37,8 +37,8 @@ void hard_cases(Report& r, const ContactOptions& o) {
   // 10 % overlap: the linear law is scale-free, so e and Δt_c do not change with speed.
   {
     CollisionSetup s;
-    s.contact.faults = o.faults;
-    const double w0 = std::sqrt(dem::ContactLaw(s.contact).omega0_squared());
+    s.faults = o.faults;
+    const double w0 = std::sqrt(dem::ContactLaw(s.contact, s.faults).omega0_squared());
     s.speed = 0.1 * 0.5 * (s.d1 + s.d2) * w0 * 1.07;  // peak δ ≈ 0.93 v/ω0 at e = 0.87
     const auto c = collide(s);
     const double le = std::fabs(std::log(0.87));
@@ -53,7 +53,7 @@ void hard_cases(Report& r, const ContactOptions& o) {
     s.d1 = 0.25e-3;
     s.d2 = 4e-3;
     s.speed = 0.5;
-    s.contact.faults = o.faults;
+    s.faults = o.faults;
     const auto c = collide(s);
     const double le = std::fabs(std::log(0.87));
     r.add(g, "e, 0.25 mm on 4 mm (mass ratio 4096)", c.restitution, 0.87, 2 * le * h + 4 * h * h * h,
@@ -67,7 +67,6 @@ void hard_cases(Report& r, const ContactOptions& o) {
   {
     dem::ContactParameters cp;
     cp.restitution = 0.3;
-    cp.faults = o.faults;
     dem::SimulationSettings s;
     s.dt = cp.collision_time / 50.0;
     s.skin = 5e-5;
@@ -80,7 +79,7 @@ void hard_cases(Report& r, const ContactOptions& o) {
         p.add_fixed({(a + 0.5 * (b & 1)) * 2 * rw, b * std::sqrt(3.0) * rw, 0.0}, rw);
     // Dropped above the centroid of three bed particles: it comes to rest in that pocket.
     const auto big = p.add({rw, rw / std::sqrt(3.0), rw + 2e-3 + 1e-4}, 2e-3, 1308.0);
-    dem::Simulation sim(std::move(p), cp, s);
+    dem::Simulation sim(std::move(p), dem::ContactLaw(cp, o.faults), s);
     sim.run(static_cast<long>(0.05 / s.dt));
     SupportForce obs;
     obs.p = &sim.particles();
@@ -104,7 +103,6 @@ void hard_cases(Report& r, const ContactOptions& o) {
       dem::ContactParameters cp;
       cp.collision_time = 5e-4;  // the softer CI-tier collision time
       cp.restitution = 0.3;
-      cp.faults = o.faults;
       dem::SimulationSettings s;
       s.dt = cp.collision_time / 20.0;
       s.friction = 0.5;
@@ -118,7 +116,7 @@ void hard_cases(Report& r, const ContactOptions& o) {
         const double rad = (k % 4 == 0 ? 2e-3 : 1e-3) * (0.95 + 0.1 * u(rng));
         p.add({(ix + 0.5) * 4e-3, (iy + 0.5) * 4e-3, 2.5e-3 + iz * 4.2e-3}, rad, 1308.0);
       }
-      dem::Simulation sim(std::move(p), cp, s);
+      dem::Simulation sim(std::move(p), dem::ContactLaw(cp, o.faults), s);
       sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, 0.5});
       sim.add_wall(dem::FlatWall{{0, 0, 0}, {1, 0, 0}, {}, 0.5});
       sim.add_wall(dem::FlatWall{{L, 0, 0}, {-1, 0, 0}, {}, 0.5});
@@ -167,7 +165,6 @@ void hard_cases(Report& r, const ContactOptions& o) {
   // A time step beyond the stable bound is refused before the run, naming the bound.
   {
     dem::ContactParameters cp;
-    cp.faults = o.faults;
     dem::SimulationSettings s;
     s.dt = cp.collision_time;  // tc/dt = 1
     bool refused = false;
@@ -175,7 +172,7 @@ void hard_cases(Report& r, const ContactOptions& o) {
     try {
       dem::Particles p;
       p.add({0, 0, 0}, 1e-3, 1308.0);
-      dem::Simulation sim(std::move(p), cp, s);
+      dem::Simulation sim(std::move(p), dem::ContactLaw(cp, o.faults), s);
     } catch (const std::invalid_argument& e) {
       msg = e.what();
       refused = msg.find("stable bound") != std::string::npos;

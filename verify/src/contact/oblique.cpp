@@ -36,7 +36,7 @@ void oblique_impact_cases(Report& r, const ContactOptions& o) {
       CollisionSetup s;
       s.target = Target::flat_wall;
       s.mu = mu;
-      s.contact.faults = o.faults;
+      s.faults = o.faults;
       const double tan_psi = factor * 3.5 * mu * (1 + e);
       s.angle_deg = std::atan(tan_psi) * 180.0 / std::numbers::pi;
       const auto c = collide(s);
@@ -62,7 +62,7 @@ void oblique_impact_cases(Report& r, const ContactOptions& o) {
     s.speed = 0.1;
     s.angle_deg = psi;
     s.contact.restitution = 1.0;
-    s.contact.faults = o.faults;
+    s.faults = o.faults;
     const auto c = collide(s);
     const double wt = std::sqrt(3.5 * s.contact.stiffness_ratio) * std::numbers::pi /
                       s.contact.collision_time;
@@ -86,7 +86,7 @@ void oblique_impact_cases(Report& r, const ContactOptions& o) {
     s.d2 = 4e-3;
     s.angle_deg = 40.0;
     s.spin = 300.0;
-    s.contact.faults = o.faults;
+    s.faults = o.faults;
     const auto c = collide(s);
     r.add("oblique pair impact with spin", "max |F_t . n| / |F_t| over the contact",
           c.max_history_off_plane, 0.0, 1e-12, "history rotated into the tangent plane");
@@ -99,7 +99,7 @@ void oblique_impact_cases(Report& r, const ContactOptions& o) {
     CollisionSetup s;
     s.target = Target::flat_wall;
     s.angle_deg = psi;
-    s.contact.faults = o.faults;
+    s.faults = o.faults;
     const auto cs = collide(s);
     s.contact.tangential = dem::TangentialModel::literal_sign;
     const auto ls = collide(s);

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/simulation.hpp"
+#include "dem/engine/simulation.hpp"
 #include "verify/contact_cases.hpp"
 
 namespace verify {
@@ -22,16 +22,15 @@ struct InclineRun {
 InclineRun incline(double theta, double mu, const dem::Faults& faults, double seconds) {
   const double g = 9.81, rad = 1e-3;
   dem::ContactParameters cp;
-  cp.faults = faults;
   dem::SimulationSettings s;
   s.dt = cp.collision_time / 50.0;
   s.gravity = {0.0, g * std::sin(theta), -g * std::cos(theta)};
   s.friction = mu;
   s.skin = 2e-4;
-  const dem::ContactLaw law(cp);
+  const dem::ContactLaw law(cp, faults);
   dem::Particles p;
   p.add({0, 0, rad - g * std::cos(theta) / law.omega0_squared()}, rad, 1308.0);
-  dem::Simulation sim(std::move(p), cp, s);
+  dem::Simulation sim(std::move(p), dem::ContactLaw(cp, faults), s);
   sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, mu});
   const long steps = static_cast<long>(seconds / s.dt);
   double st = 0, sv = 0, stt = 0, stv = 0, n = 0;
@@ -53,14 +52,13 @@ void statics_cases(Report& r, const ContactOptions& o) {
   for (double e : {0.3, 0.87}) {
     dem::ContactParameters cp;
     cp.restitution = e;
-    cp.faults = o.faults;
     dem::SimulationSettings s;
     s.dt = cp.collision_time / 50.0;
     s.skin = 2e-4;
     const double rad = 2e-3;
     dem::Particles p;
     p.add({0, 0, rad + 1e-5}, rad, 1308.0);
-    dem::Simulation sim(std::move(p), cp, s);
+    dem::Simulation sim(std::move(p), dem::ContactLaw(cp, o.faults), s);
     sim.add_wall(dem::FlatWall{{0, 0, 0}, {0, 0, 1}, {}, 0.7});
     sim.run(static_cast<long>(0.05 / s.dt));
     const double overlap = rad - sim.particles().z[0];

@@ -20,7 +20,7 @@ void wall_impact_cases(Report& r, const ContactOptions& o) {
         CollisionSetup s;
         s.target = t;
         s.d1 = d;
-        s.contact.faults = o.faults;
+        s.faults = o.faults;
         s.onset_phase = (k + 0.5) / o.phases;
         const auto c = collide(s);
         e_worst = std::max(e_worst, std::fabs(c.restitution - e));
@@ -45,7 +45,7 @@ void wall_impact_cases(Report& r, const ContactOptions& o) {
     s.speed = 0.2;
     s.wall_speed = 1.0;
     s.mu = 0.3;
-    s.contact.faults = o.faults;
+    s.faults = o.faults;
     const auto c = collide(s);
     const double ref = s.mu * c.normal_impulse_plus / c.m1;
     r.add("rotating spherical wall drags the particle", "dv_y = mu int F_n+ dt / m (U = wR = 1 m/s)",
@@ -61,7 +61,7 @@ void wall_impact_cases(Report& r, const ContactOptions& o) {
     moving.angle_deg = 60.0;
     moving.wall_speed = 0.5;
     moving.mu = 0.3;
-    moving.contact.faults = o.faults;
+    moving.faults = o.faults;
     CollisionSetup fixed = moving;
     const double vy = std::sin(moving.angle_deg * M_PI / 180.0) - moving.wall_speed;
     const double vz = std::cos(moving.angle_deg * M_PI / 180.0);

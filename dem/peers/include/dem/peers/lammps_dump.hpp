@@ -1,0 +1,59 @@
+// LAMMPS text dumps (`dump custom`) of a granular bed, read into dem::Particles so that LAMMPS's
+// frames go through the same analysis code as our own state (docs/performance.md, "Physics
+// beside LAMMPS").
+//
+// A frame, as LAMMPS writes it:
+//   ITEM: TIMESTEP            the step number
+//   [ITEM: TIME]              the simulated time (dump_modify time yes), optional
+//   ITEM: NUMBER OF ATOMS     N
+//   ITEM: BOX BOUNDS ...      three lines (skipped)
+//   ITEM: ATOMS c1 c2 ...     the column names, then N rows
+// Required columns, in any order: id type diameter mass x y z vx vy vz; optional: omegax omegay
+// omegaz (all three or none); other columns are ignored. Type 1 is the small species, 2 the
+// large (as in the shared decks). Rows are stored in id order. Anything else throws
+// std::runtime_error naming the file, the line and what was expected.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "dem/engine/particles.hpp"
+
+namespace dem {
+
+struct LammpsDumpFrame {
+  long long step = 0;
+  double time = 0.0;        // ITEM: TIME if the frame had it
+  bool has_time = false;
+  bool spins = false;       // the frame had omegax omegay omegaz (otherwise spins are 0)
+  std::size_t small = 0, large = 0;
+  long line = 0;            // line of the file where the frame starts (its ITEM: TIMESTEP)
+  Particles particles;      // free particles in id order; masses as the file gives them
+};
+
+// Reads one frame after another from a stream.
+class LammpsDumpReader {
+ public:
+  LammpsDumpReader(std::istream& in, std::string source);
+  // Reads the next frame into f; false at the end of the stream (only blank lines left).
+  bool next(LammpsDumpFrame& f);
+  const std::string& source() const { return source_; }
+
+ private:
+  bool getline(std::string& s);
+  [[noreturn]] void fail(const std::string& what) const;
+  std::istream& in_;
+  std::string source_;
+  long lineno_ = 0;
+};
+
+std::vector<LammpsDumpFrame> read_lammps_dump(std::istream& in, const std::string& source);
+
+// Writes one frame in the layout the reader wants (id = index + 1, type 1 small / 2 large, all
+// digits): for tests, and to put our own state through the LAMMPS path (`compare-lammps
+// --write-dump`). Fixed particles (a rough wall) are not written.
+void write_lammps_dump_frame(std::ostream& out, long long step, double time, const Particles& p, double box);
+
+}  // namespace dem

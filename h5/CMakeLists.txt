@@ -1,0 +1,10 @@
+# The one HDF5 layer of the project (dem/io's run files, reduced/'s inputs and outputs).
+add_library(h5 src/h5.cpp)
+target_include_directories(h5 PUBLIC include)
+if(TARGET HDF5::HDF5)
+  target_link_libraries(h5 PUBLIC HDF5::HDF5)
+else()
+  target_include_directories(h5 SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+  target_link_libraries(h5 PUBLIC ${HDF5_C_LIBRARIES})
+endif()
+target_link_libraries(h5 PRIVATE tumbler_warnings)

@@ -1,0 +1,261 @@
+#include "pipeline/agreement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "dem/io/run_file.hpp"
+#include "reduced/output.hpp"
+
+namespace pipeline {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(const char* fmt, double v) {
+  if (!std::isfinite(v)) return "n/a";
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, v);
+  return b;
+}
+
+}  // namespace
+
+void check_pipeline(verify::Report& rep, const PipelineResult& r) {
+  const std::string g = fs::path(r.case_used).stem().string();
+  rep.add_property(g, "run file complete", dem::read_attribute_int(r.run_file, "complete") == 1, "RunFile::finish");
+  for (const WindowPrediction* w : {&r.early, &r.late}) {
+    rep.add_property(g, w->group + ": passes entered and >= 2 table rows", w->passes > 0 && w->x.size() >= 2,
+                     "PassTracker windows");
+    // A window's counts are a subset of the whole run's, row by row.
+    bool subset = !w->x.empty();
+    try {
+      const auto x = dem::read_dataset(r.run_file, "/drift/x_m"), ns = dem::read_dataset(r.run_file, "/drift/n_small"),
+                 nl = dem::read_dataset(r.run_file, "/drift/n_large");
+      for (std::size_t k = 0; k < w->x.size(); ++k) {
+        const auto it = std::find(x.begin(), x.end(), w->x[k]);
+        if (it == x.end()) { subset = false; break; }
+        const auto j = static_cast<std::size_t>(it - x.begin());
+        subset = subset && w->n_small[k] <= ns[j] && w->n_large[k] <= nl[j];
+      }
+    } catch (const std::exception&) {
+      subset = false;
+    }
+    rep.add_property(g, w->group + ": counts within the whole run's (/drift), row by row", subset, "entry-time windows");
+    rep.add_property(g, w->group + ": reduced prediction made", w->ok, w->ok ? "reduced::predict" : w->error);
+    if (!w->ok) continue;
+    const auto& p = w->prediction;
+    const auto [lo, hi] = std::minmax_element(p.transient.index.begin(), p.transient.index.end());
+    rep.add_property(g, w->group + ": -I_max(f,1-phi) <= I(t) <= I_max(f,phi)",
+                     *lo >= p.index_min - 1e-9 && *hi <= p.index_max + 1e-9, "perfect bands (docs/reduced-model.md sec. 1)");
+    rep.add(g, w->group + ": relative large-volume change", p.transient.max_volume_error, 0.0, 1e-8,
+            "conservative scheme (docs/reduced-model.md sec. 5)");
+  }
+  double started = 0;
+  try {
+    for (double v : dem::read_dataset(r.run_file, "/trajectory_starts/started")) started += v;
+  } catch (const std::exception&) {
+  }
+  rep.add_property(g, "averaged trajectories recorded (starts > 0)", started > 0, "TrajectoryAverager");
+  std::ifstream in(r.report);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string md = text.str();
+  bool pictures = !md.empty();
+  int n = 0;
+  const std::regex img(R"(\]\(([^)]+\.png)\))");
+  for (std::sregex_iterator it(md.begin(), md.end(), img), end; it != end; ++it, ++n)
+    pictures = pictures && fs::exists(fs::path(r.report).parent_path() / (*it)[1].str());
+  rep.add_property(g, "report.md written, its " + std::to_string(n) + " pictures exist", pictures && n >= 3, "pipeline report");
+  rep.add_property(g, "report says \"DEM not settled\" exactly when the settled test failed",
+                   (md.find("DEM not settled") != std::string::npos) == !r.dem.settled.settled, "settled test");
+}
+
+namespace {
+
+std::string wall_name(const DemResult& d) {
+  return d.c.wall == dem::WallKind::rough ? "rough " + num("%.3g", d.c.wall_particle_diameter * 1e3) + " mm" : "smooth";
+}
+
+// Mean of I over [end - span, end] (the last sample at or before `end` when the span holds none).
+double index_before(const DemResult& d, double end, double span) {
+  double sum = 0;
+  int n = 0;
+  double last = NAN;
+  for (std::size_t k = 0; k < d.t.size() && d.t[k] <= end; ++k) {
+    last = d.index[k];
+    if (d.t[k] >= end - span) sum += d.index[k], ++n;
+  }
+  return n > 0 ? sum / n : last;
+}
+
+}  // namespace
+
+RunRecord evaluate_run(const std::string& file, const AgreementSettings& s) {
+  RunRecord r;
+  r.file = file;
+  r.dem = read_dem_result(file, s);
+  const DemResult& d = r.dem;
+  const double t_end = d.t.empty() ? 0.0 : d.t.back();
+  const std::pair<const char*, double> windows[] = {{"drift_early", s.early_to_s}, {"drift_late", t_end}, {"drift", t_end}};
+  for (const auto& [group, end] : windows) {
+    WindowRecord w;
+    w.prediction = predict_window(d, group, s);
+    w.comparison = compare(d, w.prediction);
+    w.verdict = judge(d, w.comparison, s);
+    w.window_end_s = end;
+    w.dem_index_at_window_end = index_before(d, end, s.persistence_average_s);
+    w.blind = d.settled.settled && end < t_end;
+    r.windows.push_back(std::move(w));
+  }
+  return r;
+}
+
+std::string agreement_row(const RunRecord& r) {
+  const DemResult& d = r.dem;
+  std::ostringstream o;
+  o << "| " << fs::path(r.file).stem().string() << " | " << wall_name(d) << " | " << num("%.2f", d.c.fill) << " | " << d.c.seed << " | "
+    << num("%.0f", d.t.back()) << " | ";
+  if (d.settled.settled) o << num("%+.3f", d.settled.i_inf) << " ± " << num("%.3f", d.settled.i_inf_error) << " (" << d.pattern << ")";
+  else o << "not settled (I " << num("%+.3f", d.settled.i_inf) << ", trend " << num("%+.3f", d.trend_per_100s) << "/100 s)";
+  auto pred = [](const WindowPrediction& w) {
+    if (!w.ok) return "— (" + w.error + ")";
+    std::string t = reduced::to_string(w.prediction.pattern) + " " + num("%+.3f", w.prediction.index_final);
+    if (w.spread.samples > 1) t += " ± " + num("%.3f", w.spread.index_sd);
+    return t;
+  };
+  auto agree = [](const Comparison& c) { return c.available ? (c.pattern_agrees ? "yes" : "no") : "—"; };
+  auto d_index = [](const Comparison& c) {
+    return c.available ? num("%+.3f", c.d_index) + " ± " + num("%.3f", c.d_index_error) : std::string("—");
+  };
+  auto ratio = [](const Comparison& c) {
+    if (!c.available) return std::string("—");
+    return num("%.2g", c.half_time_ratio) + (std::isfinite(c.half_time_ratio_error) ? " ± " + num("%.1g", c.half_time_ratio_error) : "");
+  };
+  auto verdict = [](const Verdict& v) { return v.available ? (v.agrees() ? "yes" : "no") : "—"; };
+  const WindowRecord &e = r.windows[0], &l = r.windows[1], &whole = r.windows[2];
+  o << " | " << pred(e.prediction) << " | " << pred(l.prediction) << " | " << pred(whole.prediction) << " | "
+    << agree(e.comparison) << " / " << agree(l.comparison) << " | " << d_index(e.comparison) << " / " << d_index(l.comparison)
+    << " | " << ratio(e.comparison) << " / " << ratio(l.comparison) << " | " << verdict(e.verdict) << " / " << verdict(l.verdict) << " |\n";
+  return o.str();
+}
+
+Skill skill(const std::vector<RunRecord>& runs, std::size_t window) {
+  Skill k;
+  std::vector<const RunRecord*> settled;
+  for (const auto& r : runs)
+    if (r.dem.settled.settled && r.windows.at(window).comparison.available) settled.push_back(&r);
+  k.runs = settled.size();
+  if (k.runs < 2) return k;  // the constant baseline needs another run
+  double sum_model = 0, sum_persistence = 0, sum_constant = 0, worst_share = 0;
+  for (const RunRecord* r : settled) {
+    const double i_inf = r->dem.settled.i_inf;
+    double others = 0;
+    for (const RunRecord* q : settled) others += q == r ? 0.0 : q->dem.settled.i_inf;
+    others /= static_cast<double>(k.runs - 1);
+    const WindowRecord& w = r->windows[window];
+    sum_model += std::fabs(w.comparison.d_index);
+    sum_persistence += std::fabs(w.dem_index_at_window_end - i_inf);
+    sum_constant += std::fabs(others - i_inf);
+    worst_share = std::max(worst_share, w.window_end_s / r->dem.t.back());
+    k.agreeing += w.verdict.agrees() ? 1 : 0;
+  }
+  const auto n = static_cast<double>(k.runs);
+  k.model = sum_model / n;
+  k.persistence = sum_persistence / n;
+  k.constant = sum_constant / n;
+  k.worst_time_share = worst_share;
+  return k;
+}
+
+std::vector<RunRecord> evaluate_runs(const std::string& runs_dir, const AgreementSettings& s,
+                                     std::vector<std::string>& running, std::vector<std::string>& failed) {
+  std::vector<std::string> done;
+  for (const auto& e : fs::directory_iterator(runs_dir)) {
+    const std::string p = e.path().string();
+    if (e.path().extension() == ".h5") done.push_back(p);
+    else if (p.size() > 11 && p.compare(p.size() - 11, 11, ".h5.partial") == 0) running.push_back(p);
+  }
+  std::sort(done.begin(), done.end());
+  std::sort(running.begin(), running.end());
+  std::vector<RunRecord> runs;
+  for (const auto& f : done) {
+    try {
+      runs.push_back(evaluate_run(f, s));
+    } catch (const std::exception& e) {
+      failed.push_back(fs::path(f).stem().string() + ": " + e.what());
+    }
+  }
+  return runs;
+}
+
+std::string agreement_table(const std::vector<RunRecord>& runs, const std::vector<std::string>& running,
+                            const std::vector<std::string>& failed, const AgreementSettings& s) {
+  std::ostringstream t;
+  t << "| run | wall | fill | seed | t [s] | DEM I_inf ± error | predicted, early | predicted, late | whole run (info) | pattern agrees e / l | ΔI e / l | t_half ratio e / l | agrees (all criteria) e / l |\n"
+    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& r : runs) t << agreement_row(r);
+  for (const auto& f : failed) t << "| " << f << " | error | | | | | | | | | | | |\n";
+  for (const auto& f : running) t << "| " << fs::path(f).filename().string() << " | runs in progress | | | | | | | | | | | |\n";
+  t << "\nCriteria (" << fs::path(s.source).filename().string() << "): a run and window agree when the pattern is equal, |ΔI| <= max(" << num("%g", s.di_floor)
+    << ", " << num("%g", s.di_share) << " |I_inf(DEM)|) and the t_half ratio lies in [1/" << num("%g", s.ratio_tolerance) << ", "
+    << num("%g", s.ratio_tolerance) << "]. Predictions ± their spread over the drift tables resampled within their sampling error ("
+    << s.uncertainty_samples << " samples); ΔI = I_pred - I_inf(DEM) ± the DEM's block-mean error and that spread in quadrature; "
+       "\"whole run\" is the prediction from /drift (all entries), for information only.\n\n";
+  t << "| window | settled runs | agree | mean \\|ΔI\\| (model) | persistence | constant | skill (beats both) | DEM time used / to settle (worst) |\n"
+    << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  const char* names[] = {"early", "late"};
+  for (std::size_t w = 0; w < 2; ++w) {
+    const Skill k = skill(runs, w);
+    t << "| " << names[w] << " | " << k.runs << " | " << k.agreeing << " | ";
+    if (k.runs < 2) {
+      t << "— | — | — | needs 2 settled runs | — |\n";
+      continue;
+    }
+    t << num("%.3f", k.model) << " | " << num("%.3f", k.persistence) << " | " << num("%.3f", k.constant) << " | "
+      << (k.beats_both() ? "yes" : "no") << " | " << num("%.2f", k.worst_time_share)
+      << (k.worst_time_share <= s.max_time_share ? " (within " : " (beyond ") << num("%g", s.max_time_share) << ") |\n";
+  }
+  t << "\nBaselines: persistence predicts the DEM's own I at the end of the window (mean over its last "
+    << num("%g", s.persistence_average_s) << " s); constant predicts, for each run, the mean I_inf of the other settled runs.\n";
+  return t.str();
+}
+
+std::string agreement_csv(const std::vector<RunRecord>& runs) {
+  std::ostringstream o;
+  o << "run,radius_m,wall,wall_d_mm,fill,fill_achieved,seed,settled,dem_pattern,dem_I_inf,dem_I_err,dem_t_settle_s,"
+       "window,blind,pred_pattern,pred_I_inf,pred_I_err,dI,dI_tolerance,t_half_ratio,pattern_agrees,dI_agrees,"
+       "ratio_agrees,agrees,window_end_s,dem_I_at_window_end,time_share\n";
+  auto g = [](double v) { return std::isfinite(v) ? num("%.6g", v) : std::string(); };
+  auto b = [](bool v) { return std::string(v ? "true" : "false"); };
+  const char* names[] = {"early", "late", "whole"};
+  for (const auto& r : runs) {
+    const DemResult& d = r.dem;
+    const bool settled = d.settled.settled;
+    for (std::size_t w = 0; w < r.windows.size(); ++w) {
+      const WindowRecord& x = r.windows[w];
+      const WindowPrediction& p = x.prediction;
+      o << fs::path(r.file).stem().string() << ',' << g(d.c.radius) << ',' << (d.c.wall == dem::WallKind::rough ? "rough" : "smooth")
+        << ',' << (d.c.wall == dem::WallKind::rough ? g(d.c.wall_particle_diameter * 1e3) : std::string()) << ',' << g(d.c.fill)
+        << ',' << g(d.fill_achieved) << ',' << d.c.seed << ',' << b(settled) << ',' << d.pattern << ','
+        << g(d.settled.i_inf) << ',' << g(d.settled.i_inf_error) << ',' << (settled ? g(d.t.back()) : std::string()) << ','
+        << names[w] << ',' << b(x.blind) << ',' << (p.ok ? reduced::to_string(p.prediction.pattern) : std::string()) << ','
+        << (p.ok ? g(p.prediction.index_final) : std::string()) << ',' << (p.ok && p.spread.samples > 1 ? g(p.spread.index_sd) : std::string())
+        << ',' << g(x.comparison.d_index) << ',' << g(x.verdict.d_index_tolerance) << ',' << g(x.comparison.half_time_ratio) << ',';
+      if (x.verdict.available)
+        o << b(x.verdict.pattern) << ',' << b(x.verdict.d_index) << ',' << b(x.verdict.ratio) << ',' << b(x.verdict.agrees());
+      else
+        o << ",,,";
+      o << ',' << g(x.window_end_s) << ',' << g(x.dem_index_at_window_end) << ','
+        << (settled ? g(x.window_end_s / d.t.back()) : std::string()) << '\n';
+    }
+  }
+  return o.str();
+}
+
+}  // namespace pipeline

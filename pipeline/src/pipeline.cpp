@@ -1,0 +1,70 @@
+#include "pipeline/pipeline.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <stdexcept>
+
+#include "dem/analysis/drift.hpp"
+#include "dem/tumbler/run.hpp"
+#include "pipeline/pipeline_report.hpp"
+
+namespace pipeline {
+
+namespace fs = std::filesystem;
+
+double quick_duration(double rpm) { return dem::kLateWindowTurns * 60.0 / rpm + 3.0; }
+
+PipelineResult run_pipeline(const PipelineOptions& o, std::ostream& log) {
+  const AgreementSettings s =
+      read_agreement_settings(o.settings_path.empty() ? default_agreement_settings_path() : o.settings_path);
+  fs::create_directories(o.out_dir);
+  PipelineResult r;
+  r.quick = o.quick;
+  r.case_used = o.case_path;
+  dem::Case c = dem::load_case(o.case_path);
+  if (o.quick) {  // a derived case, written beside the outputs and recorded in the run file
+    const double d = quick_duration(c.rpm);
+    if (c.duration > d) c.duration = d;
+    c.snapshot_interval = std::min(c.snapshot_interval, c.duration);
+    r.case_used = (fs::path(o.out_dir) / (c.name + "-quick.toml")).string();
+    std::ofstream f(r.case_used);
+    f << "# written by tumbler pipeline --quick from " << o.case_path << " (rotation capped at "
+      << d << " s)\n" << dem::to_toml(c);
+    if (!f) throw std::runtime_error("cannot write " + r.case_used);
+  }
+  r.run_file = (fs::path(o.out_dir) / "run.h5").string();
+  log << "[1/4] DEM run of " << r.case_used << " -> " << r.run_file << " (" << c.duration
+      << " s of rotation; drift windows: entries 2-6 s and t >= " << dem::kLateWindowTurns * 60.0 / c.rpm
+      << " s)\n" << std::flush;
+  dem::RunOptions ro;
+  ro.case_path = r.case_used;
+  ro.output = r.run_file;
+  ro.force = o.force;
+  ro.resume = o.resume;
+  ro.progress = o.progress;
+  std::ofstream run_log((fs::path(o.out_dir) / "run.log").string());
+  const dem::RunSummary sum = dem::run_case(ro, run_log);
+  if (!sum.completed) throw std::runtime_error("the DEM run stopped early; resume it with --resume");
+  log << "      " << sum.small << " small + " << sum.large << " large, " << sum.simulated << " s, "
+      << sum.passes << " passes (" << sum.early_passes << " early, " << sum.late_passes << " late), "
+      << sum.trajectories << " trajectory starts; log: " << (fs::path(o.out_dir) / "run.log").string() << "\n";
+  r.dem = read_dem_result(r.run_file, s);
+  log << "      DEM: " << (r.dem.settled.settled ? "settled, pattern " + r.dem.pattern : std::string("DEM not settled"))
+      << ", I = " << r.dem.settled.i_inf << " +- " << r.dem.settled.i_inf_error << "\n";
+  log << "[2/4] reduced prediction from the early window (/drift_early)\n" << std::flush;
+  r.early = predict_window(r.dem, "drift_early", s);
+  log << "      " << (r.early.ok ? reduced::to_string(r.early.prediction.pattern) + ", I_inf = " + std::to_string(r.early.prediction.index_final) : r.early.error) << "\n";
+  log << "[3/4] reduced prediction from the late window (/drift_late)\n" << std::flush;
+  r.late = predict_window(r.dem, "drift_late", s);
+  log << "      " << (r.late.ok ? reduced::to_string(r.late.prediction.pattern) + ", I_inf = " + std::to_string(r.late.prediction.index_final) : r.late.error) << "\n";
+  r.early_vs_dem = compare(r.dem, r.early);
+  r.late_vs_dem = compare(r.dem, r.late);
+  log << "[4/4] report\n" << std::flush;
+  r.report = write_pipeline_report(o.out_dir, r, s);
+  log << "      " << r.report << "\n";
+  return r;
+}
+
+}  // namespace pipeline
