@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Cost of the memory order (docs/performance.md, session 4): `tumbler bench --scene loose
-# --order-study` on beds of radius R (settled SETTLE s, WARMUP steps of rotation without
-# re-sorting), then 3 rounds of STEPS steps in each order: sorted by x (the build's), shuffled,
-# re-sorted (interleaved: the bed's cost drifts as it moves).
+# Cost of the memory order (docs/performance.md, "How the fast path works, and why"): `tumbler bench
+# --scene loose --order-study` on beds of radius R (settled SETTLE s, WARMUP steps of rotation
+# without re-sorting), then 3 rounds of STEPS steps in each order: sorted by x (the build's),
+# shuffled, re-sorted (interleaved: the bed's cost drifts as it moves).
 # PAUSE=1 stops the background study (out/study/tumbler) only while the orders are measured,
 # at most 170 s, and always resumes it. Usage: RADII="0.035 0.1" STEPS="3000 500" bash scripts/bench-resort.sh
 set -euo pipefail

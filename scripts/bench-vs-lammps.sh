@@ -4,11 +4,11 @@
 # and bench_hh.in (gran/hooke/history), from the same settled bed, back to back and alternating,
 # ROUNDS times each, on 1 thread / 1 rank and 2 threads / 2 MPI ranks. Prints every measurement,
 # the medians and the ratios of medians (ours / LAMMPS), and the ratio within each round with
-# its median: the two codes of one round run minutes apart, so the host's drift over the session
-# cancels there. Ours also runs without the energy ledger (`--no-energy`), the work LAMMPS does:
+# its median: the two codes of one round run minutes apart, so the host's drift over the whole
+# measurement cancels there. Ours also runs without the energy ledger (`--no-energy`), the work LAMMPS does:
 # its decks keep no dissipation ledger.
 #
-# Hold the build lock for the whole session so that nothing else runs beside it:
+# Hold the build lock for the whole measurement so that nothing else runs beside it:
 #   flock /tmp/tumbler-build.lock bash scripts/bench-vs-lammps.sh [--rounds 5] [--steps 10000]
 # Needs the release build (build/release/app/tumbler) and LAMMPS: bash scripts/setup.sh --peers.
 set -euo pipefail

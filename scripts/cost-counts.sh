@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Cost against N without the host's noise (issue 5, docs/performance.md, "Session 10"): for each
-# settled bed, the instructions and the simulated cache misses per particle-step, counted by
+# Cost against N without the host's noise (issue 5, docs/performance.md, "Cost against N"): for
+# each settled bed, the instructions and the simulated cache misses per particle-step, counted by
 # valgrind's cachegrind. Counts do not move with the load of a shared machine, as the times do.
 # Cachegrind models two levels; here its "D1" is set to one core's L2 and its "LL" to the L3,
 # read from /sys (or L2="SIZE,WAYS" and L3="SIZE,WAYS" in bytes), so a D1 miss is an L2 miss and
@@ -10,7 +10,7 @@
 # the same warm-up; the difference of the two counts is HI − LO steps of stepping alone (the
 # set-up, read and re-sort cancel).
 #   BEDS=out/beds RADII="0.035 0.1" bash scripts/cost-counts.sh
-# (docs/performance.md's first table modelled a 1 MiB L2: L2=1048576,8)
+# (docs/performance.md, "Cost against N", models a 1 MiB L2: L2=1048576,8)
 # Beds: DIR/bed-R.txt as scripts/bench-scaling.sh saves them (the study's contact: TC=2e-4
 # RATIO=10 SKIN=6e-4). STEPS="LO HI" (default "50 350"), the same for every radius of a call; for
 # the largest beds call it alone with fewer (cachegrind runs at about 5·10^7 instructions a second

@@ -2,14 +2,14 @@
 # Physics beside LAMMPS on the shared scaled tumbler (issue 5, docs/performance.md "Physics beside
 # LAMMPS"): LAMMPS's bench.in plus a dump every --every seconds (scripts/lammps/physics.in), then
 # `tumbler compare-lammps`, which runs our scaled-smooth scene from the same settled bed for the
-# same simulated time and puts both through the same analysis (dem/observables.hpp): kinetic
-# energy (translational, rotational), angle of repose, centroid angle, surface velocity,
+# same simulated time and puts both through the same analysis (dem/analysis/observables.hpp):
+# kinetic energy (translational, rotational), angle of repose, centroid angle, surface velocity,
 # flowing-layer thickness; the time series and time means ± SE (block averages).
 #
-# Hold the build lock for the whole session (one run at a time on the shared cores):
+# Hold the build lock for the whole comparison (one run at a time on the shared cores):
 #   flock /tmp/tumbler-build.lock bash scripts/physics-vs-lammps.sh [--duration 1] [--every 0.01]
 #       [--print-every 0.05] [--window-start 0.2] [--blocks 5] [--ranks 2] [--threads 1]
-#       [--scratch /tmp/lmp-phys] [--skip-lammps]
+#       [--scratch DIR] [--skip-lammps]   (DIR: default in the scratch= line below)
 # --skip-lammps reuses the scratch folder's physics.dump; our run is always redone unless
 # --reuse-ours (then scratch/ours.dump is read back). LAMMPS output stays in the scratch folder
 # (two dumps of ~0.65 MB per frame); nothing is written into the repository.

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Settles a case's bed and writes it for `tumbler bench --bed`, in resumable chunks of wall time
-# (`--stop-after` stops the settle at its next 2000-step chunk point; before session 12 it ran the
-# settle through), so that a bed too big for one session (cases/beds/) settles across sessions:
-# safe to kill and to start again. Done when BED exists; the run file and log go beside it.
+# (`--stop-after` stops the settle at its next 2000-step chunk point), so that a bed too big to
+# settle in one sitting (cases/beds/) settles across restarts: safe to kill and to start again. Done when BED exists; the run file and log go beside it.
 #   scripts/settle-bed.sh CASE BED [CHUNK_SECONDS]   (default 1200)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Carries the long study (scripts/study.sh) across machines: out/ is not kept when a session
-# ends on a new machine, so each run's checkpoint, partial run file, log and outputs are packed
+# Carries the long study (scripts/study.sh) across machines: out/ is not committed, so a new
+# machine starts without it; each run's checkpoint, partial run file, log and outputs are packed
 # into study-state/<run>.tar.xz, which is committed (about 0.8 MB per 4,330-particle run while it
 # runs, 1.7 MB once finished).
 #   scripts/study-state.sh save       pack every run in out/study (the study keeps running)

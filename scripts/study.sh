@@ -2,9 +2,9 @@
 # The long results study (docs/results.md): runs every case in cases/study/ until the settled
 # test passes or its duration, round robin in chunks of wall time so all scenes advance
 # together, each chunk resuming from the last one's checkpoint; JOBS runs at a time, one
-# thread each. Safe to kill at any moment and to start again (in the next session): a finished
-# case is skipped, an unfinished one resumes. On a new machine it first restores the committed
-# state (scripts/study-state.sh: save it before a session ends, and commit study-state/).
+# thread each. Safe to kill at any moment and to start again (later, or on another machine): a
+# finished case is skipped, an unfinished one resumes. On a new machine it first restores the
+# committed state (scripts/study-state.sh: save it before the machine goes, and commit study-state/).
 #   scripts/study.sh [CHUNK_SECONDS] [JOBS] [PATTERN]   (default 1200, 1 and '*': all cases;
 #   e.g. '*-f30-*' advances only the 30 % scenes); STUDY_DIR (default cases/study) picks the
 #   folder of cases
@@ -16,11 +16,11 @@ chunk=${1:-1200}
 jobs=${2:-1}
 pattern=${3:-*}
 mkdir -p out/study
-# On a new machine out/ is empty: continue from the state the last session committed.
+# On a new machine out/ is empty: continue from the committed state.
 bash scripts/study-state.sh restore
 # Background priority that holds: with autogroup scheduling (Linux's default on a desktop
-# kernel, and on ours) `nice` acts only within the session's group, and a study started from
-# its own session would get as much CPU as a benchmark (measured: 2-thread bench 3.6e6
+# kernel, and on ours) `nice` acts only within the process's autogroup, and a study started in
+# an autogroup of its own would get as much CPU as a benchmark (measured: 2-thread bench 3.6e6
 # particle-steps/s beside the study at group nice 0, 1.4e7 at group nice 19). Lower the group.
 echo 19 >/proc/self/autogroup 2>/dev/null || true
 # A private copy of the binary: a rebuild in the work tree never swaps it under a running study.
