@@ -24,7 +24,7 @@ void add_bench_command(CLI::App& root) {
   cmd->add_option("--repeat", o->repeat, "measured repeats; the median is reported")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--bed-data", o->bed_data,
-                  "LAMMPS data file of the settled bed (default: ../shared/peers/lammps/tumbler/"
+                  "LAMMPS data file of the settled bed (default: bench/data/lammps/tumbler/"
                   "settled_R0.035.data from --repo)");
   cmd->add_option("--repo", o->repo_root, "repository root the default --bed-data is found from")->capture_default_str();
   cmd->add_flag("--settle-soft", o->settle_soft, "paper-smooth: settle 0.05 s instead of 0.5 s (not a settled bed)");

@@ -30,7 +30,7 @@ void add_compare_lammps_command(CLI::App& root) {
   cmd->add_option("--blocks", o->blocks, "blocks for the standard errors, [2, 1000]")->capture_default_str();
   cmd->add_option("--threads", o->threads, "OpenMP threads for our run, [1, 256]")->capture_default_str();
   cmd->add_option("--bed-data", o->bed_data,
-                  "LAMMPS data file of the settled bed (default: ../shared/peers/lammps/tumbler/settled_R0.035.data from --repo)");
+                  "LAMMPS data file of the settled bed (default: bench/data/lammps/tumbler/settled_R0.035.data from --repo)");
   cmd->add_option("--repo", o->repo_root, "repository root the default --bed-data is found from")->capture_default_str();
   cmd->add_option("--write-dump", o->write_dump, "also write our samples to this dump (the LAMMPS layout)");
   cmd->add_option("--ours-dump", o->ours_dump, "do not run: read our series from a dump written by --write-dump");

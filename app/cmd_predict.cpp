@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "dem/io/provenance.hpp"
+#include "pipeline/run_inputs.hpp"
 #include "reduced/closure.hpp"
 #include "reduced/drift_table.hpp"
 #include "reduced/output.hpp"
@@ -31,6 +32,8 @@ struct ModelOptions {
   std::string drift;  // empty: closure
   std::string drift_group = "drift";  // HDF5 group of the table (drift, drift_early, drift_late)
   double radius = 0.07, fill = 0.3, large_fraction = 0.5;
+  // Where radius, fill and large_fraction came from (resolve_from_run_file).
+  std::string radius_from = "--radius", fill_from = "--fill", large_fraction_from = "--large-fraction";
   reduced::ClosureParameters closure;
   reduced::PredictionSettings solver;
 };
@@ -44,10 +47,11 @@ void add_model_options(CLI::App* cmd, ModelOptions& m) {
                   "HDF5 group of the drift table in a run file: drift (whole run), drift_early "
                   "(entries 2-6 s), drift_late (entries after 3 turns)")
       ->capture_default_str()->needs(drift);
-  cmd->add_option("--radius", m.radius, "tumbler radius R [m]")->capture_default_str();
-  cmd->add_option("--fill", m.fill, "fill fraction f, in (0, 1)")->capture_default_str();
-  cmd->add_option("--large-fraction", m.large_fraction, "large-particle share φ, in (0, 1)")
+  cmd->add_option("--radius", m.radius, "tumbler radius R [m] (with --drift RUN.h5: the run's)")->capture_default_str();
+  cmd->add_option("--fill", m.fill, "fill fraction f, in (0, 1) (with --drift RUN.h5: the run's achieved fill)")
       ->capture_default_str();
+  cmd->add_option("--large-fraction", m.large_fraction,
+                  "large-particle share φ, in (0, 1) (with --drift RUN.h5: the run's)")->capture_default_str();
   auto& c = m.closure;
   cmd->add_option("--omega", c.omega, "closure: rotation rate [rad/s]")->capture_default_str()->excludes(drift);
   cmd->add_option("--curvature", c.curvature, "closure: curvature amplitude a [-]")
@@ -65,6 +69,22 @@ void add_model_options(CLI::App* cmd, ModelOptions& m) {
   cmd->add_option("--cells", m.solver.cells, "finite-volume cells")->capture_default_str();
   cmd->add_option("--rtol", m.solver.rel_tol, "CVODE relative tolerance")->capture_default_str();
   cmd->add_option("--atol", m.solver.abs_tol, "CVODE absolute tolerance")->capture_default_str();
+}
+
+// With --drift RUN.h5 (a run file of ours) the bed is the run's: its radius, achieved fill and
+// large share, unless an option says otherwise, which is refused without --override.
+void resolve_from_run_file(CLI::App* cmd, ModelOptions& m, bool override_file) {
+  const auto run = m.drift.empty() ? std::nullopt : pipeline::read_run_inputs(m.drift);
+  auto take = [&](const char* option, double& value, std::string& from, std::optional<double> file_value,
+                  const char* key) {
+    const auto r = pipeline::resolve_input(option, cmd->count(option) > 0, value, file_value, key, m.drift, override_file);
+    value = r.value;
+    from = r.from;
+  };
+  take("--radius", m.radius, m.radius_from, run ? std::optional(run->radius_m) : std::nullopt, "case tumbler.radius_m");
+  take("--fill", m.fill, m.fill_from, run ? std::optional(run->fill) : std::nullopt, "achieved_fill of the settled bed");
+  take("--large-fraction", m.large_fraction, m.large_fraction_from,
+       run ? std::optional(run->large_fraction) : std::nullopt, "case particles.large.volume_share");
 }
 
 // The drift table given with --drift, checked against the bed; none for the closure.
@@ -107,6 +127,8 @@ void print_json(std::ostream& out, const reduced::Prediction& p, const ModelOpti
       << "  \"source\": \"" << (m.drift.empty() ? "closure" : m.drift) << "\",\n"
       << "  \"radius_m\": " << json_number(m.radius) << ", \"fill\": " << json_number(m.fill)
       << ", \"large_fraction\": " << json_number(m.large_fraction) << ",\n"
+      << "  \"inputs_from\": {\"radius_m\": \"" << m.radius_from << "\", \"fill\": \"" << m.fill_from
+      << "\", \"large_fraction\": \"" << m.large_fraction_from << "\"},\n"
       << "  \"cells\": " << m.solver.cells << ", \"rel_tol\": " << json_number(m.solver.rel_tol)
       << ", \"abs_tol\": " << json_number(m.solver.abs_tol) << ",\n"
       << "  \"wall_seconds\": " << json_number(p.wall_seconds) << ",\n"
@@ -137,6 +159,8 @@ void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelO
                 p.transient.max_volume_error, m.solver.cells, m.solver.rel_tol, m.solver.abs_tol,
                 p.wall_seconds);
   out << b;
+  out << "  inputs               R from " << m.radius_from << "; f from " << m.fill_from << "; φ from "
+      << m.large_fraction_from << "\n";
   if (!p.steady_analytic_failure.empty())
     out << "  analytic steady state unavailable: " << p.steady_analytic_failure << "\n";
   out << "  solver statistics    " << reduced::to_string(p.transient.stats) << "\n"
@@ -159,6 +183,7 @@ void add_predict_command(CLI::App& root) {
     bool json = false;
     std::string output, plots;
     int uncertainty = 0;
+    bool override_file = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = root.add_subcommand("predict",
@@ -172,7 +197,10 @@ void add_predict_command(CLI::App& root) {
                   "also resample the drift table N times within its sampling error (its pass counts) "
                   "and report the spread of I_inf, t_half and the pattern")
       ->check(CLI::Range(2, 10000))->needs("--drift");
-  cmd->callback([o] {
+  cmd->add_flag("--override", o->override_file,
+                "with --drift RUN.h5: let --radius, --fill or --large-fraction differ from the run file's values");
+  cmd->callback([o, cmd] {
+    resolve_from_run_file(cmd, o->model, o->override_file);
     const auto& m = o->model;
     const reduced::Bed bed = reduced::make_bed(m.radius, m.fill);
     const std::optional<reduced::DriftTable> table = drift_table_for(m, bed);

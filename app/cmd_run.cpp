@@ -79,7 +79,17 @@ void add_run_command(CLI::App& root) {
   cmd->add_flag("--quiet", *quiet, "no progress line");
   cmd->add_option("--progress-every", o->progress_seconds, "wall seconds between progress lines")
       ->check(CLI::Range(0.0, 86400.0))->capture_default_str();
-  cmd->callback([o, no_pictures, quiet] {
+  cmd->add_option("--set", o->overrides,
+                  "override a case key, validated as in the file and recorded in the run file's case "
+                  "(repeatable): --set run.seed=2 --set tumbler.fill=0.4");
+  auto threads = std::make_shared<int>(0);
+  cmd->add_option("--threads", *threads, "OpenMP threads (the same as --set run.threads=N; changes no bit)")
+      ->check(CLI::Range(1, 256));
+  cmd->callback([o, no_pictures, quiet, threads] {
+    if (*threads > 0) o->overrides.push_back("run.threads=" + std::to_string(*threads));
+    if (o->stop_after_wall_seconds != 0 && !(o->stop_after_wall_seconds > 0 && std::isfinite(o->stop_after_wall_seconds)))
+      throw std::invalid_argument("--stop-after = " + std::to_string(o->stop_after_wall_seconds) +
+                                  ": must be a finite number of wall seconds > 0");
     if (o->output.empty()) o->output = std::filesystem::path(o->case_path).stem().string() + ".h5";
     o->pictures = !*no_pictures;
     o->progress = !*quiet;

@@ -16,7 +16,7 @@ add_executable(reduced_bench reduced_bench.cpp)
 target_link_libraries(reduced_bench PRIVATE reduced benchmark::benchmark tumbler_warnings)
 
 # DEM kernels: one contact-law evaluation, a cell-list build and one step of the scaled scene
-# from the shared settled bed (../shared/peers, found from the source tree).
+# from the shared settled bed (bench/data/lammps, found from the source tree).
 add_executable(dem_kernels_bench dem_kernels_bench.cpp)
 target_link_libraries(dem_kernels_bench PRIVATE dem bench_throughput benchmark::benchmark tumbler_warnings)
 target_compile_definitions(dem_kernels_bench PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

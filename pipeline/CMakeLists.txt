@@ -8,6 +8,7 @@ add_library(pipeline
   src/pipeline.cpp
   src/pipeline_report.cpp
   src/agreement.cpp
+  src/run_inputs.cpp
 )
 target_include_directories(pipeline PUBLIC include)
 target_link_libraries(pipeline PUBLIC dem_tumbler reduced verify PRIVATE tomlplusplus::tomlplusplus tumbler_warnings)

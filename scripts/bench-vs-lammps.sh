@@ -18,7 +18,7 @@ rounds=5
 steps=10000
 threads_list="1 2"
 tumbler="$here/build/release/app/tumbler"
-peers="$here/../shared/peers/lammps/tumbler"
+peers="$here/bench/data/lammps/tumbler"
 while (($#)); do
   case "$1" in
     --rounds) rounds=$2; shift 2 ;;

@@ -19,7 +19,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 duration=1 every=0.01 print_every=0.05 window_start=0.2 blocks=5 ranks=2 threads=1
 scratch=/tmp/lmp-phys skip_lammps=0 reuse_ours=0
 tumbler="$here/build/release/app/tumbler"
-peers="$here/../shared/peers/lammps/tumbler"
+peers="$here/bench/data/lammps/tumbler"
 while (($#)); do
   case "$1" in
     --duration) duration=$2; shift 2 ;;

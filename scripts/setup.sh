@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libsundials-dev libgsl-dev libhdf5-dev hdf5-tools
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libpng-dev gnuplot-nox xz-utils
+  python3-h5py python3-numpy python3-matplotlib  # python/tumbler_io.py, for /usr/bin/python3
 )
 # The peer codes are only needed for the side-by-side benchmarks: `setup.sh --peers`.
 if [[ "${1:-}" == "--peers" ]]; then packages+=(lammps openmpi-bin); fi

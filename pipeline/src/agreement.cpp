@@ -82,12 +82,14 @@ std::string wall_name(const DemResult& d) {
   return d.c.wall == dem::WallKind::rough ? "rough " + num("%.3g", d.c.wall_particle_diameter * 1e3) + " mm" : "smooth";
 }
 
-// Mean of I over [end - span, end] (the last sample at or before `end` when the span holds none).
+// Mean of the finite samples of I over [end - span, end] (the last finite one at or before `end`
+// when the span holds none).
 double index_before(const DemResult& d, double end, double span) {
   double sum = 0;
   int n = 0;
   double last = NAN;
   for (std::size_t k = 0; k < d.t.size() && d.t[k] <= end; ++k) {
+    if (!std::isfinite(d.index[k])) continue;
     last = d.index[k];
     if (d.t[k] >= end - span) sum += d.index[k], ++n;
   }
@@ -102,7 +104,10 @@ RunRecord evaluate_run(const std::string& file, const AgreementSettings& s) {
   r.dem = read_dem_result(file, s);
   const DemResult& d = r.dem;
   const double t_end = d.t.empty() ? 0.0 : d.t.back();
-  const std::pair<const char*, double> windows[] = {{"drift_early", s.early_to_s}, {"drift_late", t_end}, {"drift", t_end}};
+  // A pass counts by its entry time and closes at its next entry, within a turn: the early table
+  // is final one turn after its last entry time, which is the DEM time its prediction needs.
+  const double early_final = s.early_to_s + 60.0 / d.c.rpm;
+  const std::pair<const char*, double> windows[] = {{"drift_early", early_final}, {"drift_late", t_end}, {"drift", t_end}};
   for (const auto& [group, end] : windows) {
     WindowRecord w;
     w.prediction = predict_window(d, group, s);
@@ -147,9 +152,11 @@ std::string agreement_row(const RunRecord& r) {
 
 Skill skill(const std::vector<RunRecord>& runs, std::size_t window) {
   Skill k;
+  // Every settled run counts, also one whose window gave no prediction: that one predicts no
+  // pattern (I = 0) and does not agree.
   std::vector<const RunRecord*> settled;
   for (const auto& r : runs)
-    if (r.dem.settled.settled && r.windows.at(window).comparison.available) settled.push_back(&r);
+    if (r.dem.settled.settled) settled.push_back(&r);
   k.runs = settled.size();
   if (k.runs < 2) return k;  // the constant baseline needs another run
   double sum_model = 0, sum_persistence = 0, sum_constant = 0, worst_share = 0;
@@ -158,12 +165,13 @@ Skill skill(const std::vector<RunRecord>& runs, std::size_t window) {
     double others = 0;
     for (const RunRecord* q : settled) others += q == r ? 0.0 : q->dem.settled.i_inf;
     others /= static_cast<double>(k.runs - 1);
-    const WindowRecord& w = r->windows[window];
-    sum_model += std::fabs(w.comparison.d_index);
+    const WindowRecord& w = r->windows.at(window);
+    sum_model += w.comparison.available ? std::fabs(w.comparison.d_index) : std::fabs(i_inf);
     sum_persistence += std::fabs(w.dem_index_at_window_end - i_inf);
     sum_constant += std::fabs(others - i_inf);
     worst_share = std::max(worst_share, w.window_end_s / r->dem.t.back());
     k.agreeing += w.verdict.agrees() ? 1 : 0;
+    k.failed += w.comparison.available ? 0 : 1;
   }
   const auto n = static_cast<double>(k.runs);
   k.model = sum_model / n;
@@ -212,7 +220,8 @@ std::string agreement_table(const std::vector<RunRecord>& runs, const std::vecto
   const char* names[] = {"early", "late"};
   for (std::size_t w = 0; w < 2; ++w) {
     const Skill k = skill(runs, w);
-    t << "| " << names[w] << " | " << k.runs << " | " << k.agreeing << " | ";
+    t << "| " << names[w] << " | " << k.runs << (k.failed ? " (" + std::to_string(k.failed) + " without a prediction)" : "")
+      << " | " << k.agreeing << " | ";
     if (k.runs < 2) {
       t << "— | — | — | needs 2 settled runs | — |\n";
       continue;
@@ -221,8 +230,10 @@ std::string agreement_table(const std::vector<RunRecord>& runs, const std::vecto
       << (k.beats_both() ? "yes" : "no") << " | " << num("%.2f", k.worst_time_share)
       << (k.worst_time_share <= s.max_time_share ? " (within " : " (beyond ") << num("%g", s.max_time_share) << ") |\n";
   }
-  t << "\nBaselines: persistence predicts the DEM's own I at the end of the window (mean over its last "
-    << num("%g", s.persistence_average_s) << " s); constant predicts, for each run, the mean I_inf of the other settled runs.\n";
+  t << "\nBaselines: persistence predicts the DEM's own I at the time the window's table is final (mean over the last "
+    << num("%g", s.persistence_average_s) << " s before it; the early table one turn after its last entry time, the late one at "
+       "the run's end); constant predicts, for each run, the mean I_inf of the other settled runs. A window without a "
+       "prediction counts as predicting no pattern (I = 0).\n";
   return t.str();
 }
 

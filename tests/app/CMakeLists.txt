@@ -10,3 +10,19 @@ set_tests_properties(pipeline_quick PROPERTIES PASS_REGULAR_EXPRESSION "report: 
 tumbler_cli_test(verify_agreement_quick ARGS verify agreement --quick
   --cases ${CMAKE_SOURCE_DIR}/tests/scene/cases/pipeline-smooth.toml ${CMAKE_SOURCE_DIR}/tests/scene/cases/pipeline-rough.toml
   --out ${CMAKE_BINARY_DIR}/test-output/agreement-quick LABEL verify TIMEOUT 600)
+
+# `tumbler predict --drift RUN.h5` takes the bed from the run file (R = 2 cm here, not the 7 cm
+# default), refuses an option that contradicts it, and takes one with --override, saying so.
+set_tests_properties(pipeline_quick PROPERTIES FIXTURES_SETUP pipeline_run)
+set(_pipeline_run ${CMAKE_BINARY_DIR}/test-output/pipeline-quick/run.h5)
+tumbler_cli_test(predict_takes_the_run_files_bed ARGS predict --drift ${_pipeline_run} LABEL verify TIMEOUT 60)
+set_tests_properties(predict_takes_the_run_files_bed PROPERTIES FIXTURES_REQUIRED pipeline_run
+  PASS_REGULAR_EXPRESSION "R = 0.02 m.*R from run file \\(case tumbler.radius_m\\); f from run file \\(achieved_fill")
+tumbler_cli_test(predict_refuses_a_radius_the_run_file_contradicts ARGS predict --drift ${_pipeline_run} --radius 0.07
+  LABEL verify TIMEOUT 60)
+set_tests_properties(predict_refuses_a_radius_the_run_file_contradicts PROPERTIES FIXTURES_REQUIRED pipeline_run
+  PASS_REGULAR_EXPRESSION "--radius = 0.07 disagrees with .*run.h5: case tumbler.radius_m = 0.02; drop --radius")
+tumbler_cli_test(predict_override_says_what_it_overrode ARGS predict --drift ${_pipeline_run} --fill 0.35 --override
+  LABEL verify TIMEOUT 60)
+set_tests_properties(predict_override_says_what_it_overrode PROPERTIES FIXTURES_REQUIRED pipeline_run
+  PASS_REGULAR_EXPRESSION "f = 0.35.*f from --fill, overriding the run file's 0.3")

@@ -177,6 +177,13 @@ TEST(AgreementCriteria, SkillComparesTheModelWithPersistenceAndALeaveOneOutConst
     r.windows[0].dem_index_at_window_end = r.dem.settled.i_inf;
   }
   EXPECT_FALSE(pipeline::skill(runs, 0).beats_both());
+  // A window without a prediction still counts: as no pattern (I = 0), not agreeing.
+  runs[0].windows[0].comparison.available = false;
+  runs[0].windows[0].verdict.available = false;
+  k = pipeline::skill(runs, 0);
+  EXPECT_EQ(k.runs, 3u);
+  EXPECT_EQ(k.failed, 1u);
+  EXPECT_NEAR(k.model, (0.3 + 0.01 + 0.01) / 3, 1e-15);
   // One settled run: no constant baseline, no verdict.
   EXPECT_EQ(pipeline::skill({runs[0]}, 0).runs, 1u);
   EXPECT_TRUE(std::isnan(pipeline::skill({runs[0]}, 0).model));

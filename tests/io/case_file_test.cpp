@@ -182,3 +182,42 @@ TEST(CaseFile, IntegersAreAcceptedForRealValuedKeysButNotViceVersa) {
 }
 
 }  // namespace
+
+namespace {
+dem::Case load_with(const std::vector<std::string>& overrides) {
+  io_test::TempDir dir;
+  return dem::load_case(dir.write("scene.toml", kValidCase), overrides);
+}
+std::string error_with(const std::vector<std::string>& overrides) {
+  try {
+    load_with(overrides);
+  } catch (const dem::CaseError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+}  // namespace
+
+TEST(CaseOverrides, SetReplacesKeysAndTheResolvedCaseRecordsThem) {
+  const dem::Case c = load_with({"run.seed=2", "tumbler.fill=0.4", "tumbler.wall=rough",
+                                 "tumbler.wall_particle_d_mm=2", "run.threads=2"});
+  EXPECT_EQ(c.seed, 2u);
+  EXPECT_EQ(c.fill, 0.4);
+  EXPECT_EQ(c.wall, dem::WallKind::rough);
+  EXPECT_EQ(c.wall_particle_diameter, 0.002);
+  EXPECT_EQ(c.threads, 2);
+  const dem::Case back = dem::parse_case(dem::to_toml(c));
+  EXPECT_TRUE(dem::same_case(back, c));
+  // The last of two assignments of one key wins, as on a command line.
+  EXPECT_EQ(load_with({"run.seed=3", "run.seed=4"}).seed, 4u);
+}
+
+TEST(CaseOverrides, ABadSetIsRefusedNamingItAsAKeyOfTheFileWouldBe) {
+  EXPECT_EQ(error_with({"tumbler.fill=1.5"}), "--set tumbler.fill=1.5: tumbler.fill = 1.5: must be in (0, 0.95]");
+  EXPECT_NE(error_with({"tumbler.colour=3"}).find("tumbler.colour"), std::string::npos);
+  EXPECT_NE(error_with({"fill=0.4"}).find("names no section"), std::string::npos);
+  EXPECT_NE(error_with({"tumbler.fill"}).find("expected section.key=value"), std::string::npos);
+  EXPECT_NE(error_with({"tumbler..fill=1"}).find("empty part"), std::string::npos);
+  EXPECT_NE(error_with({"tumbler.fill.x=1"}).find("'fill' is a value, not a section"), std::string::npos);
+  EXPECT_NE(error_with({"run.seed=two"}).find("run.seed"), std::string::npos);
+}

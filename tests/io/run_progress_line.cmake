@@ -1,5 +1,7 @@
 # `tumbler run` shows a progress line during rotation: simulated time of the total, the index so
-# far, particle-steps per second and the ETA (here one line per step chunk: --progress-every 0).
+# far, particle-steps per second, the ETA and the elapsed time (here one line per step chunk:
+# --progress-every 0). With stderr not a terminal (here a pipe) each is a plain line, no carriage
+# returns, and settling shows its stage and ETA too.
 # Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
 file(READ ${CASE} text)
 string(REGEX REPLACE "duration_s = [0-9.]+" "duration_s = 0.05" text "${text}")
@@ -13,7 +15,14 @@ execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/short.toml --out ${WORKDIR}/ru
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "tumbler run failed:\n${err}")
 endif()
-set(line "t = +[0-9.]+ / 0.05 s +I = [-+][0-9.]+ +[0-9.]+(e[+][0-9]+)? particle-steps/s +ETA [0-9]+m[0-9][0-9]s")
+set(line "t = +[0-9.]+ / 0.05 s +I = [-+][0-9.]+ +[0-9.]+(e[+][0-9]+)? particle-steps/s +ETA [0-9]+m[0-9][0-9]s +elapsed [0-9]+m[0-9][0-9]s")
+string(FIND "${err}" "\r" cr)
+if(NOT cr EQUAL -1)
+  message(FATAL_ERROR "a carriage return in the progress of a run whose stderr is not a terminal:\n${err}")
+endif()
+if(NOT err MATCHES "settling: stage [0-6] of 6, +[0-9]+ %   elapsed [0-9]+m[0-9][0-9]s   ETA ")
+  message(FATAL_ERROR "no settling progress line (stage, %, elapsed, ETA) in:\n${err}")
+endif()
 if(NOT err MATCHES "${line}")
   message(FATAL_ERROR "no progress line matching '${line}' in:\n${err}")
 endif()

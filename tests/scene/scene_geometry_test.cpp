@@ -169,7 +169,7 @@ TEST(FillingAndSurface, LooseBedHasTheCaseCountsAndTheFillFormulaInverts) {
   dem::Case c;
   c.radius = 0.035;
   const auto n = dem::bed_counts(c);
-  EXPECT_NEAR(static_cast<double>(n.small), 3849, 40);  // ../shared/peers: 3849 + 481
+  EXPECT_NEAR(static_cast<double>(n.small), 3849, 40);  // bench/data/README.md: 3849 + 481
   EXPECT_NEAR(static_cast<double>(n.large), 481, 5);
   const auto bed = dem::fill_loose_bed(c, 3);
   std::size_t s = 0, l = 0;
@@ -209,7 +209,8 @@ TEST(FillingAndSurface, PouringGivesTheOneStageBedWhereThatFits) {
     ASSERT_EQ(a.radius[i], b.bed.radius[i]);
     ASSERT_EQ(a.species[i], b.bed.species[i]);
   }
-  EXPECT_EQ(b.stage_starts.size(), 1u);
+  EXPECT_EQ(b.stages, 1);
+  EXPECT_EQ(b.description, "placed at once");
   EXPECT_EQ(log.str(), "");
 }
 
@@ -226,7 +227,7 @@ TEST(FillingAndSurface, PouringPlacesAFillThatDoesNotFitAtOnce) {
   std::ostringstream log;
   const dem::PouredBed poured = dem::pour_loose_bed(c, 1, log);
   const dem::Particles& bed = poured.bed;
-  ASSERT_GE(poured.stage_starts.size(), 2u);
+  ASSERT_GE(poured.stages, 2);
   EXPECT_NE(log.str().find("poured the loose bed in stages of"), std::string::npos) << log.str();
   const auto n = dem::bed_counts(c);
   std::size_t small = 0, large = 0;
@@ -241,8 +242,8 @@ TEST(FillingAndSurface, PouringPlacesAFillThatDoesNotFitAtOnce) {
   EXPECT_EQ(large, n.large);
   // Each stage goes in clear of the bed below it and of itself: no overlap involving its particles
   // (those of the stages below rest on each other with the soft contact's overlaps).
-  EXPECT_EQ(largest_relative_overlap(bed, poured.stage_starts.back()), 0.0);
-  for (std::size_t i = poured.stage_starts.back(); i < bed.size(); ++i)
+  EXPECT_EQ(largest_relative_overlap(bed, poured.last_stage_first), 0.0);
+  for (std::size_t i = poured.last_stage_first; i < bed.size(); ++i)
     ASSERT_LT(norm(bed.position(i)) + bed.radius[i], c.radius);
 }
 

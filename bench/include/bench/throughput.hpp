@@ -1,7 +1,7 @@
 // Throughput benchmarks of the DEM on named scenes (`tumbler bench`, docs/performance.md).
 //
 // Scenes:
-//   scaled-smooth  the shared scaled tumbler of ../shared/peers (R = 3.5 cm, 2 + 4 mm ±5 %, 30 %
+//   scaled-smooth  the shared scaled tumbler of bench/data/lammps (R = 3.5 cm, 2 + 4 mm ±5 %, 30 %
 //                  fill, 15 rpm, Δt_c = 1e-4 s, e = 0.87, μ = 0.7, Δt = 2 µs, smooth wall) from
 //                  the settled LAMMPS bed settled_R0.035.data: the same start as the LAMMPS decks.
 //   scaled-rough   the same bed inside a rough wall of fixed 2 mm particles (inner envelope R).
@@ -29,7 +29,7 @@ struct BenchOptions {
   long long warmup = -1;
   int threads = 1;
   int repeat = 3;
-  std::string bed_data;          // LAMMPS data file; empty: look for ../shared/peers/... 
+  std::string bed_data;          // LAMMPS data file; empty: bench/data/lammps/tumbler/...
   std::string repo_root = ".";   // where the default bed_data is looked up from
   bool settle_soft = false;      // paper-smooth: 0.05 s of settling instead of the case's 0.5 s
   bool energy = true;            // energy tracking, as `tumbler run` does

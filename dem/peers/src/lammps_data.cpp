@@ -111,7 +111,7 @@ LammpsBed read_lammps_data_file(const std::string& path) {
   std::ifstream f(path);
   if (!f)
     throw std::runtime_error("cannot open the LAMMPS data file '" + path +
-                             "' (the shared settled bed: ../shared/peers/lammps/tumbler/"
+                             "' (the shared settled bed: bench/data/lammps/tumbler/"
                              "settled_R0.035.data from the repository root; or give --bed-data PATH)");
   return read_lammps_data(f, path);
 }

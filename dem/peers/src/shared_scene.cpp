@@ -24,7 +24,7 @@ Case scaled_bench_case(int threads) {
 }
 
 std::string default_bed_data(const std::string& repo_root) {
-  return repo_root + "/../shared/peers/lammps/tumbler/settled_R0.035.data";
+  return repo_root + "/bench/data/lammps/tumbler/settled_R0.035.data";
 }
 
 }  // namespace dem

@@ -2,10 +2,13 @@
 // The keys, units, ranges and defaults are tabulated in docs/case-files.md; keep the two in step.
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <vector>
 
 #include "case_reader.hpp"
 #include "dem/tumbler/case.hpp"
@@ -17,6 +20,7 @@ using case_detail::at_least;
 using case_detail::closed;
 using case_detail::closed_open;
 using case_detail::Diagnostics;
+using case_detail::GivenOnCommandLine;
 using case_detail::number_text;
 using case_detail::open;
 using case_detail::open_closed;
@@ -111,18 +115,69 @@ void check_cross_keys(const Case& c, const toml::table& root, Diagnostics& diag)
 
 }  // namespace
 
-Case parse_case(const std::string& toml_text, const std::string& source_name) {
-  toml::table root;
+namespace {
+toml::table parse_toml(const std::string& toml_text, const std::string& source_name) {
   try {
-    root = toml::parse(toml_text, source_name);
+    return toml::parse(toml_text, source_name);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << source_name << ":" << e.source().begin.line << ":" << e.source().begin.column
        << ": TOML syntax error: " << e.description();
     throw CaseError(os.str());
   }
+}
 
-  Diagnostics diag(source_name);
+// One `--set section.key=value`: the value is read as TOML (a number, true/false, "text"); a bare
+// word that is not TOML is taken as a string (--set tumbler.wall=rough). It replaces or adds the
+// key; every key is then validated as if the file had it, errors naming the --set.
+const toml::node* apply_override(toml::table& root, const std::string& assignment) {
+  const std::string source = "--set " + assignment;
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw CaseError(source + ": expected section.key=value (e.g. --set tumbler.fill=0.4)");
+  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  std::vector<std::string> path;
+  for (std::size_t a = 0, b; a <= key.size(); a = b + 1) {
+    b = std::min(key.find('.', a), key.size());
+    path.push_back(key.substr(a, b - a));
+    if (path.back().empty()) throw CaseError(source + ": the key '" + key + "' has an empty part");
+  }
+  if (path.size() < 2) throw CaseError(source + ": the key '" + key + "' names no section (e.g. run.seed)");
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + value, source);
+  } catch (const toml::parse_error&) {
+    std::string quoted;
+    for (const char ch : value) {
+      if (ch == '"' || ch == '\\') quoted += '\\';
+      quoted += ch;
+    }
+    try {
+      parsed = toml::parse("value = \"" + quoted + "\"", source);
+    } catch (const toml::parse_error& e) {
+      throw CaseError(source + ": the value cannot be read as TOML: " + std::string(e.description()));
+    }
+  }
+  toml::table* t = &root;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    if (!t->contains(path[k])) t->insert(path[k], toml::table{});
+    t = (*t)[path[k]].as_table();
+    if (!t) throw CaseError(source + ": '" + path[k] + "' is a value, not a section");
+  }
+  t->insert_or_assign(path.back(), *parsed.get("value"));
+  return t->get(path.back());
+}
+}  // namespace
+
+// The body of parse_case, on a parsed table (load_case applies its overrides first).
+Case parse_case_table(toml::table root, const std::string& source_name, GivenOnCommandLine given = {});
+
+Case parse_case(const std::string& toml_text, const std::string& source_name) {
+  return parse_case_table(parse_toml(toml_text, source_name), source_name);
+}
+
+Case parse_case_table(toml::table root, const std::string& source_name, GivenOnCommandLine given) {
+  Diagnostics diag(source_name, std::move(given));
   TableReader top(diag, &root, "");
   Case c;
 
@@ -211,13 +266,20 @@ Case parse_case(const std::string& toml_text, const std::string& source_name) {
   return c;
 }
 
-Case load_case(const std::string& path) {
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CaseError(path + ": cannot open the case file");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw CaseError(path + ": error while reading the case file");
-  return parse_case(text.str(), path);
+  toml::table root = parse_toml(text.str(), path);
+  // The nodes stay where they are when the table is moved into parse_case_table.
+  std::map<std::string, const toml::node*> by_key;
+  for (const std::string& o : overrides) by_key[o.substr(0, o.find('='))] = apply_override(root, o);
+  GivenOnCommandLine given;
+  for (const std::string& o : overrides)
+    if (const auto* n = by_key[o.substr(0, o.find('='))]) given[n] = "--set " + o;
+  return parse_case_table(std::move(root), path, std::move(given));
 }
 
 std::string to_toml(const Case& c) {

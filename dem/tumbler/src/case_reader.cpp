@@ -28,7 +28,8 @@ std::string Range::text() const {
 
 void Diagnostics::add(const toml::node* where, const std::string& message) {
   std::string prefix = source_;
-  if (where && where->source().begin.line > 0)
+  if (const auto g = given_.find(where); where && g != given_.end()) prefix = g->second;
+  else if (where && where->source().begin.line > 0)
     prefix += ":" + std::to_string(where->source().begin.line);
   messages_.push_back(prefix + ": " + message);
 }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -34,14 +35,18 @@ inline Range at_least(double lo) { return {lo, std::numeric_limits<double>::infi
 inline Range above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, true}; }
 
 // The error list of one parse, with the source name for "file:line: " prefixes.
+// Keys given on the command line (`--set`) are named by their --set, not by a line of the file.
+using GivenOnCommandLine = std::map<const toml::node*, std::string>;
 class Diagnostics {
  public:
-  explicit Diagnostics(std::string source) : source_(std::move(source)) {}
+  explicit Diagnostics(std::string source, GivenOnCommandLine given = {})
+      : source_(std::move(source)), given_(std::move(given)) {}
   void add(const toml::node* where, const std::string& message);
   bool empty() const { return messages_.empty(); }
   std::string text() const;  // one message per line
  private:
   std::string source_;
+  GivenOnCommandLine given_;
   std::vector<std::string> messages_;
 };
 

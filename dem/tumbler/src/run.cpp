@@ -11,6 +11,7 @@
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <unistd.h>
 
 #include "dem/analysis/analysis.hpp"
 #include "dem/analysis/drift.hpp"
@@ -150,6 +151,7 @@ class CaseRun {
   const RunOptions& o_;
   std::ostream& log_;
   const Clock::time_point run_start_ = Clock::now();  // --stop-after counts from here, the settle included
+  const bool tty_ = isatty(fileno(stderr)) != 0;      // progress rewritten in place, or one line each
   const Case c_;
   const std::string ckpt_, settle_ckpt_;
   RunSummary sum_;
@@ -169,7 +171,7 @@ class CaseRun {
 };
 
 CaseRun::CaseRun(const RunOptions& o, std::ostream& log)
-    : o_(o), log_(log), c_(load_case(o.case_path)), ckpt_(o.output + ".ckpt"), settle_ckpt_(o.output + ".settle.ckpt"),
+    : o_(o), log_(log), c_(load_case(o.case_path, o.overrides)), ckpt_(o.output + ".ckpt"), settle_ckpt_(o.output + ".settle.ckpt"),
       // Per-pass drift over the whole rotation, in 20 bins of entry x (docs/tumbler-scene.md).
       tracker_(0, -c_.radius, c_.radius, 20, PassCriterion::for_tumbler(c_.omega(), c_.radius)),
       // Averaged trajectories (paper Figs. 9, 10), observed with the tracker every k_drift steps.
@@ -261,11 +263,14 @@ SettlePoint CaseRun::resume_settling() {
 
 void CaseRun::start_new() {
   Particles bed;
+  std::string loose_start;
   if (!o_.bed_in.empty()) {
     bed = read_bed_file(o_.bed_in, c_.density);
     check_bed(bed, c_, "--bed " + o_.bed_in);
   } else {
-    bed = pour_loose_bed(c_, c_.seed, log_).bed;
+    PouredBed poured = pour_loose_bed(c_, c_.seed, log_);
+    bed = std::move(poured.bed);
+    loose_start = poured.description;
   }
   sim_.emplace(build_scene(c_, std::move(bed)));
   const std::string scene_text = describe_scene(c_, *sim_);  // measures a rough wall: once
@@ -276,7 +281,7 @@ void CaseRun::start_new() {
                    {"dt", c_.dt()}, {"gamma_n", sim_->law().gamma()},
                    {"stable_dt", sim_->law().stable_time_step()}, {"radius", c_.radius},
                    {"scene", scene_text},
-                   {"bed", o_.bed_in.empty() ? std::string("filled and settled by the run")
+                   {"bed", o_.bed_in.empty() ? "filled (loose start " + loose_start + ") and settled by the run"
                                              : "read from " + o_.bed_in + " (not settled again)"}};
   // (An existing run file or .partial gets RunFile::create's own advice, --resume among it.)
   if (!o_.force && !fs::exists(o_.output) && !fs::exists(o_.output + ".partial"))
@@ -295,14 +300,29 @@ void CaseRun::start_new() {
 bool CaseRun::settle_bed(const SettlePoint& from) {
   log_ << "settling " << c_.settle_time << " s ...\n" << std::flush;
   const auto t0 = Clock::now();
-  auto last_ckpt = t0;
-  SettlePoint stopped_at;
+  auto last_ckpt = t0, last_progress = t0;
+  SettlePoint stopped_at, now_at = from;
+  double start_frac = -1.0;  // the fraction done when this call began (a resumed settle starts late)
   const bool settled = settle(
       *sim_, c_,
       [&](double frac) {
-        if (o_.progress) std::fprintf(stderr, "\r  settling %3.0f %%", 100 * frac);
+        if (!o_.progress) return;
+        if (start_frac < 0.0) start_frac = frac;
+        if (tty_) {
+          std::fprintf(stderr, "\r  settling %3.0f %%", 100 * frac);
+          return;
+        }
+        // In a log: one plain line per interval, with the stage and the time left.
+        const auto now = Clock::now();
+        if (std::chrono::duration<double>(now - last_progress).count() < o_.progress_seconds) return;
+        last_progress = now;
+        const double el = std::chrono::duration<double>(now - t0).count();
+        const double eta = frac > start_frac ? el / (frac - start_frac) * (1.0 - frac) : NAN;
+        std::fprintf(stderr, "settling: stage %u of %u, %3.0f %%   elapsed %s   ETA %s\n", now_at.stage,
+                     kLastSettleStage, 100 * frac, fmt_time(el).c_str(), std::isfinite(eta) ? fmt_time(eta).c_str() : "-");
       },
       [&](const SettlePoint& at) {
+        now_at = at;
         const bool stop = stop_due();
         if (stop || std::chrono::duration<double>(Clock::now() - last_ckpt).count() > c_.checkpoint_wall_seconds) {
           write_settle_checkpoint(settle_ckpt_, *sim_, at);
@@ -313,12 +333,14 @@ bool CaseRun::settle_bed(const SettlePoint& from) {
       },
       from);
   if (!settled) {
-    if (o_.progress) std::fprintf(stderr, "\n");
+    if (o_.progress && tty_) std::fprintf(stderr, "\n");
     log_ << "stopped after " << since_start() << " s wall while settling (stage " << stopped_at.stage
          << ", step " << stopped_at.step << "); resume with --resume\n";
     return false;
   }
-  if (o_.progress) std::fprintf(stderr, "\r  settled in %.1f s wall\n", std::chrono::duration<double>(Clock::now() - t0).count());
+  if (o_.progress)
+    std::fprintf(stderr, tty_ ? "\r  settled in %.1f s wall\n" : "settled in %.1f s wall\n",
+                 std::chrono::duration<double>(Clock::now() - t0).count());
   if (c_.trim_to_fill) {
     TrimmedBed t = trim_to_fill(sim_->particles(), c_);
     log_ << "trimmed to the fill: " << t.small_removed << " small and " << t.large_removed
@@ -494,8 +516,10 @@ bool CaseRun::rotate() {
       const double rate = static_cast<double>(k - start_step_) * static_cast<double>(nfree_) / el;
       const double eta = el / static_cast<double>(k - start_step_) * static_cast<double>(total_ - k);
       const auto& I = st_.series["segregation_index"];
-      std::fprintf(stderr, "\r  t = %7.3f / %g s   I = %+.4f   %.3g particle-steps/s   ETA %s   ",
-                   tk(k), c_.duration, I.empty() ? 0.0 : I.back(), rate, fmt_time(eta).c_str());
+      // On a terminal one line rewritten in place; in a log one plain line per interval.
+      std::fprintf(stderr, tty_ ? "\r  t = %7.3f / %g s   I = %+.4f   %.3g particle-steps/s   ETA %s   elapsed %s   "
+                                : "t = %7.3f / %g s   I = %+.4f   %.3g particle-steps/s   ETA %s   elapsed %s\n",
+                   tk(k), c_.duration, I.empty() ? 0.0 : I.back(), rate, fmt_time(eta).c_str(), fmt_time(el).c_str());
       last_progress = now;
     }
     if (std::chrono::duration<double>(now - last_ckpt).count() > c_.checkpoint_wall_seconds) {
@@ -506,11 +530,11 @@ bool CaseRun::rotate() {
       last_ckpt = now;
     }
     if (stop_due()) {
-      if (o_.progress) std::fprintf(stderr, "\n");
+      if (o_.progress && tty_) std::fprintf(stderr, "\n");
       return false;
     }
   }
-  if (o_.progress) std::fprintf(stderr, "\n");
+  if (o_.progress && tty_) std::fprintf(stderr, "\n");
   return true;
 }
 

@@ -123,7 +123,7 @@ PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log) {
   PouredBed out;
   Particles& bed = out.bed;
   std::size_t placed = place_blocks(bed, blocks, 0, c, -2.0 * c.radius);
-  out.stage_starts.push_back(0);
+  out.description = "placed at once";
   if (placed == blocks.blocks.size()) return out;  // all at once: fill_loose_bed's bed
   // What is in falls and packs under gravity with settle()'s soft contact for twice the time of a
   // fall through the sphere, comes to rest, and the next blocks go above its highest particle.
@@ -132,7 +132,7 @@ PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log) {
   const double seconds = 2.0 * std::sqrt(4.0 * c.radius / 9.81);
   const auto steps = static_cast<std::uint64_t>(std::ceil(seconds / (soft.collision_time / 20.0)));
   std::string stages = std::to_string(placed);
-  for (int stage = 2; placed < blocks.blocks.size(); ++stage) {
+  for (int stage = 2; placed < blocks.blocks.size(); out.stages = stage++) {
     if (stage > kMaxPourStages)
       throw std::invalid_argument("fill = " + std::to_string(c.fill) + ": poured in " + std::to_string(kMaxPourStages) +
                                   " stages, " + std::to_string(placed) + " of " + std::to_string(blocks.blocks.size()) +
@@ -143,7 +143,7 @@ PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log) {
     bed = without(sim.particles(), std::vector<char>(sim.particles().size(), 0), c.density);
     double top = -c.radius;
     for (std::size_t i = 0; i < bed.size(); ++i) top = std::max(top, bed.z[i] + bed.radius[i]);
-    out.stage_starts.push_back(bed.size());
+    out.last_stage_first = bed.size();  // (the scene's spatial order mixes the earlier stages)
     const std::size_t more = place_blocks(bed, blocks, placed, c, top + 0.01 * blocks.block);
     if (more == 0)
       throw std::invalid_argument("fill = " + std::to_string(c.fill) + ": no room above the poured bed for the " +
@@ -151,6 +151,7 @@ PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log) {
     placed += more;
     stages += " + " + std::to_string(more);
   }
+  out.description = "poured in stages of " + stages + " blocks";
   log << "poured the loose bed in stages of " << stages << " blocks\n";
   return out;
 }

@@ -21,7 +21,7 @@ struct WindowRecord {
   WindowPrediction prediction;
   Comparison comparison;
   Verdict verdict;
-  double window_end_s = NAN;             // the DEM time the prediction needed
+  double window_end_s = NAN;             // the DEM time the prediction needed: when its table is final
   double dem_index_at_window_end = NAN;  // the persistence baseline's prediction
   bool blind = false;                    // the window closed before the DEM's pattern settled
 };
@@ -38,9 +38,10 @@ std::vector<RunRecord> evaluate_runs(const std::string& runs_dir, const Agreemen
                                      std::vector<std::string>& running, std::vector<std::string>& failed);
 
 // The skill test of one window (0 early, 1 late) over the settled runs: the mean |ΔI| of the
-// model against the persistence and the (leave-one-out) constant baseline.
+// model against the persistence and the (leave-one-out) constant baseline. A settled run whose
+// window gave no prediction counts, as a prediction of no pattern (I = 0) that does not agree.
 struct Skill {
-  std::size_t runs = 0, agreeing = 0;
+  std::size_t runs = 0, agreeing = 0, failed = 0;  // failed: settled runs whose window gave no prediction
   double model = NAN, persistence = NAN, constant = NAN;
   double worst_time_share = NAN;  // largest (window end) / (DEM time to settle)
   bool beats_both() const { return model < persistence && model < constant; }

@@ -1,5 +1,5 @@
 // `tumbler compare-lammps`: the physics of our DEM beside LAMMPS's on the shared benchmark scene
-// (scaled-smooth, ../shared/peers), over the same simulated time from the same settled bed.
+// (scaled-smooth, bench/data/lammps), over the same simulated time from the same settled bed.
 // Ours is run here (or read back from a dump it wrote); LAMMPS's state comes from a text dump
 // written at the same times (scripts/lammps/physics.in). Both go through observe_tumbler
 // (dem/analysis/observables.hpp): one analysis for both codes.

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "dem/engine/contact/law.hpp"
 
@@ -68,7 +69,9 @@ struct Case {
 struct CaseError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-Case load_case(const std::string& path);
+// overrides: `section.key=value` assignments (`tumbler run --set`) applied to the file's keys
+// before validation, each validated exactly as a key of the file (errors name the --set).
+Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
 Case parse_case(const std::string& toml_text, const std::string& source_name = "<string>");
 // The case as TOML, such that parse_case(to_toml(c)) == c (stored in every run's output).
 std::string to_toml(const Case& c);

@@ -20,6 +20,7 @@ namespace dem {
 
 struct RunOptions {
   std::string case_path;
+  std::vector<std::string> overrides;  // `--set section.key=value`, applied to the case file's keys
   std::string output;          // the run's HDF5 file (pictures and checkpoint beside it)
   bool force = false;          // replace an existing output
   bool resume = false;         // continue from <output>.ckpt

@@ -59,8 +59,10 @@ bool settle(Simulation& sim, const Case& c, const std::function<void(double)>& p
 // when the stages cannot place every block.
 inline constexpr int kMaxPourStages = 8;
 struct PouredBed {
-  Particles bed;                          // free particles, at rest
-  std::vector<std::size_t> stage_starts;  // the first particle of each stage
+  Particles bed;                     // free particles, at rest
+  int stages = 1;
+  std::size_t last_stage_first = 0;  // the last stage's particles are bed[last_stage_first, size)
+  std::string description;           // "placed at once" or "poured in stages of A + B + ... blocks"
 };
 PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log);
 
