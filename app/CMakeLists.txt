@@ -14,3 +14,8 @@ add_executable(tumbler
 target_link_libraries(tumbler PRIVATE pipeline dem_peers bench_throughput reduced verify CLI11::CLI11 tumbler_warnings)
 target_link_libraries(tumbler PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(tumbler PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# `cmake --install BUILD --prefix P`: the binary, and the documentation users read beside it.
+install(TARGETS tumbler RUNTIME DESTINATION bin)
+install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/CITATION.cff DESTINATION share/doc/tumbler)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION share/doc/tumbler/docs)

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "dem/io/provenance.hpp"
 
 int& app::exit_code() {
   static int code = 0;
@@ -13,6 +14,9 @@ int& app::exit_code() {
 
 int main(int argc, char** argv) {
   CLI::App root{"tumbler: size segregation in a rotating spherical tumbler (DEM + reduced model)"};
+  const auto& bi = dem::build_info();
+  root.set_version_flag("--version", "tumbler " + bi.git_revision + " (" + bi.build_type + ", " + bi.compiler + ", " +
+                                         bi.compiler_flags + ")");
   root.require_subcommand(1);
   app::add_run_command(root);
   app::add_combine_command(root);

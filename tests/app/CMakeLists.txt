@@ -26,3 +26,7 @@ tumbler_cli_test(predict_override_says_what_it_overrode ARGS predict --drift ${_
   LABEL verify TIMEOUT 60)
 set_tests_properties(predict_override_says_what_it_overrode PROPERTIES FIXTURES_REQUIRED pipeline_run
   PASS_REGULAR_EXPRESSION "f = 0.35.*f from --fill, overriding the run file's 0.3")
+
+# `tumbler --version` prints the revision and the build flags.
+tumbler_cli_test(tumbler_version ARGS --version LABEL fast TIMEOUT 30)
+set_tests_properties(tumbler_version PROPERTIES PASS_REGULAR_EXPRESSION "^tumbler [^ ]+ \\([A-Za-z]+, [A-Za-z]+ [0-9.]+, .*-ffp-contract=")
