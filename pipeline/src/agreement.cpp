@@ -10,21 +10,11 @@
 
 #include "dem/io/run_file.hpp"
 #include "reduced/output.hpp"
+#include "format.hpp"
 
 namespace pipeline {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string num(const char* fmt, double v) {
-  if (!std::isfinite(v)) return "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
-
-}  // namespace
 
 void check_pipeline(verify::Report& rep, const PipelineResult& r) {
   const std::string g = fs::path(r.case_used).stem().string();
@@ -79,7 +69,7 @@ void check_pipeline(verify::Report& rep, const PipelineResult& r) {
 namespace {
 
 std::string wall_name(const DemResult& d) {
-  return d.c.wall == dem::WallKind::rough ? "rough " + num("%.3g", d.c.wall_particle_diameter * 1e3) + " mm" : "smooth";
+  return d.c.wall == dem::WallKind::rough ? "rough " + formatted("%.3g", d.c.wall_particle_diameter * 1e3) + " mm" : "smooth";
 }
 
 // Mean of the finite samples of I over [end - span, end] (the last finite one at or before `end`
@@ -124,23 +114,23 @@ RunRecord evaluate_run(const std::string& file, const AgreementSettings& s) {
 std::string agreement_row(const RunRecord& r) {
   const DemResult& d = r.dem;
   std::ostringstream o;
-  o << "| " << fs::path(r.file).stem().string() << " | " << wall_name(d) << " | " << num("%.2f", d.c.fill) << " | " << d.c.seed << " | "
-    << num("%.0f", d.t.back()) << " | ";
-  if (d.settled.settled) o << num("%+.3f", d.settled.i_inf) << " ± " << num("%.3f", d.settled.i_inf_error) << " (" << d.pattern << ")";
-  else o << "not settled (I " << num("%+.3f", d.settled.i_inf) << ", trend " << num("%+.3f", d.trend_per_100s) << "/100 s)";
+  o << "| " << fs::path(r.file).stem().string() << " | " << wall_name(d) << " | " << formatted("%.2f", d.c.fill) << " | " << d.c.seed << " | "
+    << formatted("%.0f", d.t.back()) << " | ";
+  if (d.settled.settled) o << formatted("%+.3f", d.settled.i_inf) << " ± " << formatted("%.3f", d.settled.i_inf_error) << " (" << d.pattern << ")";
+  else o << "not settled (I " << formatted("%+.3f", d.settled.i_inf) << ", trend " << formatted("%+.3f", d.trend_per_100s) << "/100 s)";
   auto pred = [](const WindowPrediction& w) {
     if (!w.ok) return "— (" + w.error + ")";
-    std::string t = reduced::to_string(w.prediction.pattern) + " " + num("%+.3f", w.prediction.index_final);
-    if (w.spread.samples > 1) t += " ± " + num("%.3f", w.spread.index_sd);
+    std::string t = reduced::to_string(w.prediction.pattern) + " " + formatted("%+.3f", w.prediction.index_final);
+    if (w.spread.samples > 1) t += " ± " + formatted("%.3f", w.spread.index_sd);
     return t;
   };
   auto agree = [](const Comparison& c) { return c.available ? (c.pattern_agrees ? "yes" : "no") : "—"; };
   auto d_index = [](const Comparison& c) {
-    return c.available ? num("%+.3f", c.d_index) + " ± " + num("%.3f", c.d_index_error) : std::string("—");
+    return c.available ? formatted("%+.3f", c.d_index) + " ± " + formatted("%.3f", c.d_index_error) : std::string("—");
   };
   auto ratio = [](const Comparison& c) {
     if (!c.available) return std::string("—");
-    return num("%.2g", c.half_time_ratio) + (std::isfinite(c.half_time_ratio_error) ? " ± " + num("%.1g", c.half_time_ratio_error) : "");
+    return formatted("%.2g", c.half_time_ratio) + (std::isfinite(c.half_time_ratio_error) ? " ± " + formatted("%.1g", c.half_time_ratio_error) : "");
   };
   auto verdict = [](const Verdict& v) { return v.available ? (v.agrees() ? "yes" : "no") : "—"; };
   const WindowRecord &e = r.windows[0], &l = r.windows[1], &whole = r.windows[2];
@@ -210,9 +200,9 @@ std::string agreement_table(const std::vector<RunRecord>& runs, const std::vecto
   for (const auto& r : runs) t << agreement_row(r);
   for (const auto& f : failed) t << "| " << f << " | error | | | | | | | | | | | |\n";
   for (const auto& f : running) t << "| " << fs::path(f).filename().string() << " | runs in progress | | | | | | | | | | | |\n";
-  t << "\nCriteria (" << fs::path(s.source).filename().string() << "): a run and window agree when the pattern is equal, |ΔI| <= max(" << num("%g", s.di_floor)
-    << ", " << num("%g", s.di_share) << " |I_inf(DEM)|) and the t_half ratio lies in [1/" << num("%g", s.ratio_tolerance) << ", "
-    << num("%g", s.ratio_tolerance) << "]. Predictions ± their spread over the drift tables resampled within their sampling error ("
+  t << "\nCriteria (" << fs::path(s.source).filename().string() << "): a run and window agree when the pattern is equal, |ΔI| <= max(" << formatted("%g", s.di_floor)
+    << ", " << formatted("%g", s.di_share) << " |I_inf(DEM)|) and the t_half ratio lies in [1/" << formatted("%g", s.ratio_tolerance) << ", "
+    << formatted("%g", s.ratio_tolerance) << "]. Predictions ± their spread over the drift tables resampled within their sampling error ("
     << s.uncertainty_samples << " samples); ΔI = I_pred - I_inf(DEM) ± the DEM's block-mean error and that spread in quadrature; "
        "\"whole run\" is the prediction from /drift (all entries), for information only.\n\n";
   t << "| window | settled runs | agree | mean \\|ΔI\\| (model) | persistence | constant | skill (beats both) | DEM time used / to settle (worst) |\n"
@@ -226,12 +216,12 @@ std::string agreement_table(const std::vector<RunRecord>& runs, const std::vecto
       t << "— | — | — | needs 2 settled runs | — |\n";
       continue;
     }
-    t << num("%.3f", k.model) << " | " << num("%.3f", k.persistence) << " | " << num("%.3f", k.constant) << " | "
-      << (k.beats_both() ? "yes" : "no") << " | " << num("%.2f", k.worst_time_share)
-      << (k.worst_time_share <= s.max_time_share ? " (within " : " (beyond ") << num("%g", s.max_time_share) << ") |\n";
+    t << formatted("%.3f", k.model) << " | " << formatted("%.3f", k.persistence) << " | " << formatted("%.3f", k.constant) << " | "
+      << (k.beats_both() ? "yes" : "no") << " | " << formatted("%.2f", k.worst_time_share)
+      << (k.worst_time_share <= s.max_time_share ? " (within " : " (beyond ") << formatted("%g", s.max_time_share) << ") |\n";
   }
   t << "\nBaselines: persistence predicts the DEM's own I at the time the window's table is final (mean over the last "
-    << num("%g", s.persistence_average_s) << " s before it; the early table one turn after its last entry time, the late one at "
+    << formatted("%g", s.persistence_average_s) << " s before it; the early table one turn after its last entry time, the late one at "
        "the run's end); constant predicts, for each run, the mean I_inf of the other settled runs. A window without a "
        "prediction counts as predicting no pattern (I = 0).\n";
   return t.str();
@@ -242,7 +232,7 @@ std::string agreement_csv(const std::vector<RunRecord>& runs) {
   o << "run,radius_m,wall,wall_d_mm,fill,fill_achieved,seed,settled,dem_pattern,dem_I_inf,dem_I_err,dem_t_settle_s,"
        "window,blind,pred_pattern,pred_I_inf,pred_I_err,dI,dI_tolerance,t_half_ratio,pattern_agrees,dI_agrees,"
        "ratio_agrees,agrees,window_end_s,dem_I_at_window_end,time_share\n";
-  auto g = [](double v) { return std::isfinite(v) ? num("%.6g", v) : std::string(); };
+  auto g = [](double v) { return std::isfinite(v) ? formatted("%.6g", v) : std::string(); };
   auto b = [](bool v) { return std::string(v ? "true" : "false"); };
   const char* names[] = {"early", "late", "whole"};
   for (const auto& r : runs) {

@@ -9,6 +9,7 @@
 #include "dem/tumbler/run.hpp"
 #include "pipeline/pipeline.hpp"
 #include "reduced/output.hpp"
+#include "format.hpp"
 
 namespace pipeline {
 
@@ -16,25 +17,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string f(const char* fmt, double v) {
-  if (!std::isfinite(v)) return "n/a";
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
-
 std::string prediction_text(const WindowPrediction& w) {
   if (!w.ok) return w.error;
-  return reduced::to_string(w.prediction.pattern) + ", I_inf = " + f("%+.3f", w.prediction.index_final);
+  return reduced::to_string(w.prediction.pattern) + ", I_inf = " + formatted("%+.3f", w.prediction.index_final);
 }
 
 }  // namespace
 
 std::string window_verdict(const PipelineResult& r) {
   if (!r.dem.settled.settled)
-    return "DEM not settled (I = " + f("%+.3f", r.dem.index.empty() ? NAN : r.dem.index.back()) +
-           " at t = " + f("%.3g", r.dem.t.empty() ? NAN : r.dem.t.back()) + " s, trend " +
-           f("%+.3f", r.dem.trend_per_100s) +
+    return "DEM not settled (I = " + formatted("%+.3f", r.dem.index.empty() ? NAN : r.dem.index.back()) +
+           " at t = " + formatted("%.3g", r.dem.t.empty() ? NAN : r.dem.t.back()) + " s, trend " +
+           formatted("%+.3f", r.dem.trend_per_100s) +
            " per 100 s): no verdict on which window predicts the DEM's pattern yet (early predicts " +
            prediction_text(r.early) + "; late predicts " + prediction_text(r.late) + ").";
   std::string agree;
@@ -112,40 +106,40 @@ std::string write_pipeline_report(const std::string& dir, const PipelineResult& 
 
   std::ostringstream md;
   md << "# Pipeline report: " << c.name << "\n\n";
-  md << "Case `" << r.case_used << "`: R = " << f("%.3g", c.radius * 1e2) << " cm, fill " << f("%.2f", c.fill)
-     << " (achieved " << f("%.3f", r.dem.fill_achieved) << "), " << f("%.3g", c.rpm) << " rpm, "
-     << (c.wall == dem::WallKind::rough ? "rough wall (d_w = " + f("%.3g", c.wall_particle_diameter * 1e3) + " mm)" : std::string("smooth wall"))
-     << ", " << f("%.3g", c.small.diameter * 1e3) << " + " << f("%.3g", c.large.diameter * 1e3)
-     << " mm particles, large share " << f("%.2f", c.large.volume_share) << ".\n";
+  md << "Case `" << r.case_used << "`: R = " << formatted("%.3g", c.radius * 1e2) << " cm, fill " << formatted("%.2f", c.fill)
+     << " (achieved " << formatted("%.3f", r.dem.fill_achieved) << "), " << formatted("%.3g", c.rpm) << " rpm, "
+     << (c.wall == dem::WallKind::rough ? "rough wall (d_w = " + formatted("%.3g", c.wall_particle_diameter * 1e3) + " mm)" : std::string("smooth wall"))
+     << ", " << formatted("%.3g", c.small.diameter * 1e3) << " + " << formatted("%.3g", c.large.diameter * 1e3)
+     << " mm particles, large share " << formatted("%.2f", c.large.volume_share) << ".\n";
   if (c.contact.collision_time > 1.0001e-4)
-    md << "**Soft contact**: collision time " << f("%.3g", c.contact.collision_time)
-       << " s (paper: 1e-4 s), dt = tc/" << f("%.3g", c.dt_ratio) << ": a CI-tier scene, not the paper's numbers.\n";
-  if (r.quick) md << "**Quick mode**: rotation capped at " << f("%.3g", c.duration) << " s (late window start + 3 s).\n";
-  md << "Settings: `" << s.source << "` (reduced model: " << s.cells << " cells, rtol " << f("%.0e", s.rel_tol)
+    md << "**Soft contact**: collision time " << formatted("%.3g", c.contact.collision_time)
+       << " s (paper: 1e-4 s), dt = tc/" << formatted("%.3g", c.dt_ratio) << ": a CI-tier scene, not the paper's numbers.\n";
+  if (r.quick) md << "**Quick mode**: rotation capped at " << formatted("%.3g", c.duration) << " s (late window start + 3 s).\n";
+  md << "Settings: `" << s.source << "` (reduced model: " << s.cells << " cells, rtol " << formatted("%.0e", s.rel_tol)
      << ", fill = " << (s.achieved_fill ? "achieved" : "case") << ").\n\n";
 
   md << "## Verdict\n\n" << window_verdict(r) << "\n\n";
   md << "## DEM\n\n| quantity | value |\n| --- | --- |\n";
-  md << "| rotation simulated | " << f("%.3g", r.dem.t.empty() ? NAN : r.dem.t.back()) << " s |\n";
-  md << "| settled test (window " << f("%.3g", r.dem.settled.window) << " s) | "
-     << (r.dem.settled.settled ? "passed" : "**DEM not settled**") << " (change " << f("%+.4f", r.dem.settled.change)
-     << ", fluctuation " << f("%.4f", r.dem.settled.fluctuation) << ", thirds spread " << f("%.4f", r.dem.settled.thirds_spread) << ") |\n";
-  md << "| I over the window | " << f("%+.4f", r.dem.settled.i_inf) << " ± " << f("%.4f", r.dem.settled.i_inf_error) << " |\n";
-  md << "| trend of I | " << f("%+.4f", r.dem.trend_per_100s) << " per 100 s |\n";
+  md << "| rotation simulated | " << formatted("%.3g", r.dem.t.empty() ? NAN : r.dem.t.back()) << " s |\n";
+  md << "| settled test (window " << formatted("%.3g", r.dem.settled.window) << " s) | "
+     << (r.dem.settled.settled ? "passed" : "**DEM not settled**") << " (change " << formatted("%+.4f", r.dem.settled.change)
+     << ", fluctuation " << formatted("%.4f", r.dem.settled.fluctuation) << ", thirds spread " << formatted("%.4f", r.dem.settled.thirds_spread) << ") |\n";
+  md << "| I over the window | " << formatted("%+.4f", r.dem.settled.i_inf) << " ± " << formatted("%.4f", r.dem.settled.i_inf_error) << " |\n";
+  md << "| trend of I | " << formatted("%+.4f", r.dem.trend_per_100s) << " per 100 s |\n";
   md << "| pattern | " << r.dem.pattern << " |\n";
-  md << "| t_half (running mean over " << f("%.3g", s.t_half_smoothing_s) << " s) | " << f("%.3g s", r.dem.t_half) << " |\n\n";
+  md << "| t_half (running mean over " << formatted("%.3g", s.t_half_smoothing_s) << " s) | " << formatted("%.3g s", r.dem.t_half) << " |\n\n";
 
   md << "## Measured drift per species\n\n![measured drift](drift.png)\n\n";
-  md << "| window | passes entered | rows | median SE small / large [mm] | target SE " << f("%.3g", s.se_target_m * 1e3)
-     << " mm | radial segregation (mean over the window; > " << f("%.2g", dem::kRadialThreshold)
+  md << "| window | passes entered | rows | median SE small / large [mm] | target SE " << formatted("%.3g", s.se_target_m * 1e3)
+     << " mm | radial segregation (mean over the window; > " << formatted("%.2g", dem::kRadialThreshold)
      << ": segregated) |\n| --- | --- | --- | --- | --- | --- |\n";
   for (const WindowPrediction* w : {&r.early, &r.late}) {
     const bool reached = std::isfinite(w->se_small_median) && w->se_small_median <= s.se_target_m &&
                          std::isfinite(w->se_large_median) && w->se_large_median <= s.se_target_m;
-    md << "| " << w->label << " | " << f("%.0f", w->passes) << " | " << w->x.size() << " | "
-       << f("%.3f", w->se_small_median * 1e3) << " / " << f("%.3f", w->se_large_median * 1e3) << " | "
+    md << "| " << w->label << " | " << formatted("%.0f", w->passes) << " | " << w->x.size() << " | "
+       << formatted("%.3f", w->se_small_median * 1e3) << " / " << formatted("%.3f", w->se_large_median * 1e3) << " | "
        << (w->x.empty() ? "no table" : reached ? "reached" : "not reached") << " | "
-       << f("%.2f", mean_radial(r.dem, w->from, w->to)) << " |\n";
+       << formatted("%.2f", mean_radial(r.dem, w->from, w->to)) << " |\n";
   }
   md << "\n## Predictions of the reduced model\n\n| window | pattern | I_inf | t_half [s] | steady | vs DEM: pattern | ΔI | t_half ratio |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& [w, cmp] : {std::pair{&r.early, &r.early_vs_dem}, std::pair{&r.late, &r.late_vs_dem}}) {
@@ -155,12 +149,12 @@ std::string write_pipeline_report(const std::string& dir, const PipelineResult& 
     }
     const auto& p = w->prediction;
     const bool spread = w->spread.samples > 1;
-    md << "| " << w->label << " | " << reduced::to_string(p.pattern) << " | " << f("%+.4f", p.index_final)
-       << (spread ? " ± " + f("%.4f", w->spread.index_sd) : "") << " | " << f("%.4g", p.t_half)
-       << (spread ? " ± " + f("%.2g", w->spread.t_half_sd) : "") << " | " << (p.transient.steady ? "yes" : "no") << " | "
+    md << "| " << w->label << " | " << reduced::to_string(p.pattern) << " | " << formatted("%+.4f", p.index_final)
+       << (spread ? " ± " + formatted("%.4f", w->spread.index_sd) : "") << " | " << formatted("%.4g", p.t_half)
+       << (spread ? " ± " + formatted("%.2g", w->spread.t_half_sd) : "") << " | " << (p.transient.steady ? "yes" : "no") << " | "
        << (cmp->available ? (cmp->pattern_agrees ? "agrees" : "differs") : "DEM not settled") << " | "
-       << (cmp->available ? f("%+.3f", cmp->d_index) + " ± " + f("%.3f", cmp->d_index_error) : "") << " | "
-       << (cmp->available ? f("%.3g", cmp->half_time_ratio) : "") << " |\n";
+       << (cmp->available ? formatted("%+.3f", cmp->d_index) + " ± " + formatted("%.3f", cmp->d_index_error) : "") << " | "
+       << (cmp->available ? formatted("%.3g", cmp->half_time_ratio) : "") << " |\n";
   }
   md << "\n± on the predictions: their spread over " << s.uncertainty_samples
      << " drift tables resampled within the measured sampling error (reduced/uncertainty.hpp); ΔI combines it with the DEM's I_inf error.";

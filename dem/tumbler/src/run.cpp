@@ -160,6 +160,7 @@ class CaseRun {
   std::uint64_t k_drift_;
   TrajectorySettings traj_settings_;
   TrajectoryAverager traj_;
+  const std::vector<double> planes_;  // the axial profiles' planes x
   std::optional<Simulation> sim_;
   std::optional<RunFile> file_;
   // The rotation: steps in [start_step_, total_) since it began; particles farther than outer_
@@ -178,7 +179,7 @@ CaseRun::CaseRun(const RunOptions& o, std::ostream& log)
       k_drift_(std::max<std::uint64_t>(1, std::llround(0.005 / c_.dt()))),
       traj_settings_(TrajectorySettings::for_tumbler(c_.radius, c_.rpm, static_cast<double>(k_drift_) * c_.dt(),
                                                      c_.upstream_trajectories)),
-      traj_(0, traj_settings_) {
+      traj_(0, traj_settings_), planes_(uniform_planes(-c_.radius, c_.radius, 200)) {
   sum_.energy_tolerance = 5.0 * (1.0 / c_.dt_ratio);
   add_windows(tracker_);
 }
@@ -452,7 +453,6 @@ bool CaseRun::rotate() {
   const std::uint64_t k_series = every(c_.series_interval), k_profile = every(c_.profile_interval),
                       k_snap = every(c_.snapshot_interval);
   outer_ = c_.radius + (c_.wall == WallKind::rough ? c_.wall_particle_diameter : 0.0);
-  const auto planes = uniform_planes(-c_.radius, c_.radius, 200);
   for (std::size_t i = 0; i < S.particles().size(); ++i) nfree_ += S.particles().fixed(i) ? 0 : 1;
   wall0_ = Clock::now();
   auto last_ckpt = wall0_, last_progress = wall0_;
@@ -504,7 +504,7 @@ bool CaseRun::rotate() {
       }
     }
     if (k % k_profile == 0) {
-      const auto prof = axial_profile(S.particles(), planes);
+      const auto prof = axial_profile(S.particles(), planes_);
       file_->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
     }
     if (k % k_snap == 0)  // in original-id order: the snapshots keep their layout
@@ -669,7 +669,7 @@ void CaseRun::write_outputs(const std::vector<double>& t) {
   if (!(o_.pictures && c_.pictures)) return;
   // The pictures only show what the file holds: a picture that cannot be drawn (gnuplot missing,
   // a full disk) is reported and the run still completes.
-  const auto prof = axial_profile(S.particles(), uniform_planes(-c_.radius, c_.radius, 200));
+  const auto prof = axial_profile(S.particles(), planes_);
   try {
     const std::string b = base_of(o_.output);
     surface_view_png(b + "_surface.png", S.particles(), c_.radius);
