@@ -22,6 +22,7 @@ dem_layer(engine
   engine/src/simulation_forces.cpp
   engine/src/simulation_order.cpp
   engine/src/step_schedule.cpp
+  engine/src/checkpoint_file.cpp
 )
 target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX)
 

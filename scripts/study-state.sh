@@ -44,7 +44,7 @@ save() {
     # its pictures (0.5 MB a run): those worth keeping go to docs/figures.
     cp -p "$out/$name".* "$copy/$name"/ 2>/dev/null || true
     cp -p "$out/$name"_*.csv "$copy/$name"/ 2>/dev/null || true
-    rm -f "$copy/$name/$name".h5.ckpt.tmp
+    rm -f "$copy/$name/$name".h5.ckpt.tmp "$copy/$name/$name".h5.ckpt.prev  # the running write; the one before the last
     n=$((n + 1))
   done
   [[ -n $pids ]] && kill -CONT $pids

@@ -170,9 +170,10 @@ void PassTracker::load(std::istream& in) {
   get_vec(in, acc_[0]);
   get_vec(in, acc_[1]);
   get(in, passes_);
-  get(in, primed_);
-  if (acc_[0].size() != static_cast<std::size_t>(bins_))
-    throw std::runtime_error("checkpoint: drift tracker does not match the case");
+  binary::get_flag(in, primed_);
+  if (acc_[0].size() != static_cast<std::size_t>(bins_) || acc_[1].size() != static_cast<std::size_t>(bins_))
+    throw CheckpointError(CheckpointFault::foreign, "checkpoint: drift tracker does not match the case");
+  if (entry_x_.size() != flowing_.size() || entry_t_.size() != flowing_.size()) binary::corrupt("drift tracker arrays");
   if (!binary::take_tag(in, kWindowsTag)) {
     windows_recorded_ = false;  // written before windows existed
     return;
@@ -180,21 +181,21 @@ void PassTracker::load(std::istream& in) {
   std::uint64_t n = 0;
   get(in, n);
   if (n != windows_.size())
-    throw std::runtime_error("checkpoint: drift windows (" + std::to_string(n) +
+    throw CheckpointError(CheckpointFault::foreign, "checkpoint: drift windows (" + std::to_string(n) +
                              ") do not match the run's (" + std::to_string(windows_.size()) + ")");
   for (std::size_t w = 0; w < windows_.size(); ++w) {
     double from = 0, to = 0;
     get(in, from);
     get(in, to);
     if (from != windows_[w].from || to != windows_[w].to)
-      throw std::runtime_error("checkpoint: drift window " + windows_[w].name + " differs from the run's");
+      throw CheckpointError(CheckpointFault::foreign, "checkpoint: drift window " + windows_[w].name + " differs from the run's");
     get_vec(in, win_[w].acc[0]);
     get_vec(in, win_[w].acc[1]);
     get(in, win_[w].passes);
     if (win_[w].acc[0].size() != static_cast<std::size_t>(bins_) || win_[w].acc[1].size() != static_cast<std::size_t>(bins_))
-      throw std::runtime_error("checkpoint: drift window " + windows_[w].name + " does not match the case");
+      throw CheckpointError(CheckpointFault::foreign, "checkpoint: drift window " + windows_[w].name + " does not match the case");
   }
-  get(in, windows_recorded_);
+  binary::get_flag(in, windows_recorded_);
 }
 
 void write_drift_csv(const std::string& path, const DriftColumns& d) {

@@ -62,6 +62,11 @@ void TrajectoryAverager::observe(std::uint64_t tick, const Particles& p, double 
     Active& t = active_[a];
     const std::size_t i = t.particle;
     const std::uint64_t k = tick - t.start_tick;
+    // A start after this tick, or one followed past its last sample, comes only from a damaged
+    // checkpoint whose checksum could not be checked (written before format 1).
+    if (tick < t.start_tick || k >= samples_ || i >= p.size())
+      throw std::runtime_error("averaged trajectories: followed particle " + std::to_string(i) + " started at tick " +
+                               std::to_string(t.start_tick) + ", now " + std::to_string(tick) + " (a damaged checkpoint?)");
     const Vec3 r = p.position(i), v = p.velocity(i);
     const int sp = p.species[i] == kLarge ? 1 : 0;
     Sums& q = sums(t.point, sp);
@@ -204,7 +209,7 @@ void TrajectoryAverager::load(std::istream& in) {
   get(in, samples);
   get(in, n);
   if (samples != samples_ || n != sums_.size())
-    throw std::runtime_error("checkpoint: averaged trajectories do not match the case (" +
+    throw CheckpointError(CheckpointFault::foreign, "checkpoint: averaged trajectories do not match the case (" +
                              std::to_string(samples) + " samples, " + std::to_string(n) +
                              " curves; expected " + std::to_string(samples_) + ", " +
                              std::to_string(sums_.size()) + ")");
@@ -216,8 +221,15 @@ void TrajectoryAverager::load(std::istream& in) {
     get_vec(in, q.dy);
     get_vec(in, q.dz);
     for (double* v : {&q.started, &q.ended, &q.end_tau, &q.end_dx, &q.end_dx2, &q.end_dy, &q.end_dz, &q.px, &q.py, &q.pz}) get(in, *v);
+    if (q.n.size() != samples_ || q.dx.size() != samples_ || q.dy.size() != samples_ || q.dz.size() != samples_)
+      binary::corrupt("averaged trajectory samples");
   }
-  get(in, recorded_);
+  binary::get_flag(in, recorded_);
+  // Each followed particle exists, is marked busy, and starts at one of the points.
+  for (const Active& a : active_)
+    if (a.particle >= busy_.size() || !busy_[a.particle] || 2 * std::size_t{a.point} + 1 >= sums_.size() ||
+        a.flowing > 1 || a.left > 1 || a.ended > 1)
+      binary::corrupt("followed particle " + std::to_string(a.particle));
 }
 
 }  // namespace dem

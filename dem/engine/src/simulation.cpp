@@ -434,10 +434,12 @@ constexpr std::uint64_t kOrderVersion = 3;
 // ContactParameters as checkpoints store them (raw bytes, the layout they have always had). The
 // five bytes after the tangential model once held verification faults; they are written as zero
 // and a checkpoint with any of them set (written by a fault-injected run) is refused.
+// The flag and the model are read as raw integers and checked: a byte that is not 0 or 1 read as
+// a bool, or an out-of-range enum, would be undefined behaviour.
 struct StoredContact {
   double collision_time, restitution, stiffness_ratio;
-  bool clamp_attraction;
-  TangentialModel tangential;
+  std::uint8_t clamp_attraction;
+  std::int32_t tangential;
   unsigned char retired_faults[5];
 };
 static_assert(sizeof(StoredContact) == 40);
@@ -471,8 +473,8 @@ void Simulation::save(std::ostream& o) const {
     sc.collision_time = cp.collision_time;
     sc.restitution = cp.restitution;
     sc.stiffness_ratio = cp.stiffness_ratio;
-    sc.clamp_attraction = cp.clamp_attraction;
-    sc.tangential = cp.tangential;
+    sc.clamp_attraction = cp.clamp_attraction ? 1 : 0;
+    sc.tangential = static_cast<std::int32_t>(cp.tangential);
     put(o, sc);
   }
   put(o, StoredSettings{s_.dt, s_.gravity, s_.friction, s_.friction_fixed, s_.skin, s_.threads});
@@ -515,7 +517,7 @@ void Simulation::save(std::ostream& o) const {
 void Simulation::load(std::istream& in) {
   std::uint64_t magic = 0;
   get(in, magic);
-  if (magic != kMagic) throw std::runtime_error("not a tumbler checkpoint (bad magic number)");
+  if (magic != kMagic) throw CheckpointError(CheckpointFault::foreign, "not a tumbler checkpoint (bad magic number)");
   // The near lists' histories belong to the state being replaced (and their pair indices to its
   // pair list): dropped, also if the read fails part-way.
   for (auto& lane : lanes_) lane.near_valid = false;
@@ -527,13 +529,18 @@ void Simulation::load(std::istream& in) {
   StoredContact sc{};
   get(in, sc);
   for (unsigned char b : sc.retired_faults)
-    if (b != 0) throw std::runtime_error("checkpoint written by a fault-injected verification run: refused");
+    if (b != 0) throw CheckpointError(CheckpointFault::incompatible, "checkpoint written by a fault-injected verification run: refused");
+  if (!(sc.collision_time > 0 && std::isfinite(sc.collision_time)) || !(sc.restitution > 0 && sc.restitution <= 1) ||
+      !(sc.stiffness_ratio > 0 && std::isfinite(sc.stiffness_ratio)) || sc.clamp_attraction > 1 ||
+      (sc.tangential != static_cast<std::int32_t>(TangentialModel::cundall_strack) &&
+       sc.tangential != static_cast<std::int32_t>(TangentialModel::literal_sign)))
+    binary::corrupt("contact parameters");
   ContactParameters cp;
   cp.collision_time = sc.collision_time;
   cp.restitution = sc.restitution;
   cp.stiffness_ratio = sc.stiffness_ratio;
-  cp.clamp_attraction = sc.clamp_attraction;
-  cp.tangential = sc.tangential;
+  cp.clamp_attraction = sc.clamp_attraction != 0;
+  cp.tangential = static_cast<TangentialModel>(sc.tangential);
   law_ = ContactLaw(cp);
   StoredSettings ss{};
   get(in, ss);
@@ -544,12 +551,17 @@ void Simulation::load(std::istream& in) {
   s_.friction_fixed = ss.friction_fixed;
   s_.skin = ss.skin;
   s_.threads = ss.threads;
+  if (!(ss.dt > 0 && std::isfinite(ss.dt)) || !(ss.skin >= 0 && std::isfinite(ss.skin)) || ss.threads < 1 ||
+      ss.threads > 1024 || !(ss.friction >= 0) || !(ss.friction_fixed >= 0) || !std::isfinite(norm(ss.gravity)))
+    binary::corrupt("simulation settings");
   std::uint64_t nw = 0;
   get(in, nw);
+  if (nw > 64) binary::corrupt(std::to_string(nw) + " walls");
   walls_.clear();
   for (std::uint64_t k = 0; k < nw; ++k) {
     std::uint8_t kind = 0;
     get(in, kind);
+    if (kind > 1) binary::corrupt("wall kind " + std::to_string(kind));
     if (kind == 0) {
       FlatWall f;
       get(in, f);
@@ -573,7 +585,7 @@ void Simulation::load(std::istream& in) {
   get(in, fixed_omega_);
   get(in, fixed_angle_);
   get(in, active_fixed_);
-  get(in, track_energy_);
+  binary::get_flag(in, track_energy_);
   get(in, ledger_);
   get(in, time_);
   get(in, steps_);
@@ -585,27 +597,72 @@ void Simulation::load(std::istream& in) {
     std::uint64_t version = 0;
     get(in, version);
     if (version < 1 || version > kOrderVersion)
-      throw std::runtime_error("checkpoint order section has version " + std::to_string(version) +
+      throw CheckpointError(CheckpointFault::incompatible, "checkpoint order section has version " + std::to_string(version) +
                                ", this build reads 1 to " + std::to_string(kOrderVersion));
     get(in, s_.resort_every);
     get(in, resorts_);
     get_vec(in, ids_);
-    if (ids_.size() != p_.size()) throw std::runtime_error("checkpoint is corrupt (particle ids)");
+    if (ids_.size() != p_.size()) binary::corrupt("particle ids");
     std::uint64_t split = kMedianSplit;
     if (version >= 2) get(in, split);
+    if (split != kMedianSplit && split > p_.size()) binary::corrupt("lane split " + std::to_string(split));
     lane_split_ = static_cast<std::size_t>(split);
+    check_loaded();
     if (version < 3) include_sentinel();
   } else {
-    include_sentinel();
     lane_split_ = kMedianSplit;
     s_.resort_every = 0;
     resorts_ = 0;
     ids_.resize(p_.size());
     for (std::size_t k = 0; k < ids_.size(); ++k) ids_[k] = static_cast<std::uint32_t>(k);
+    check_loaded();
+    include_sentinel();
   }
   get(in, magic);
-  if (magic != kMagic) throw std::runtime_error("checkpoint is corrupt (bad end marker)");
+  if (magic != kMagic) binary::corrupt("bad end marker");
   refresh_pair_constants();
+}
+
+// Every count and index a loaded state holds, before anything uses one: the arrays agree in
+// length, pairs and wall candidates name particles and walls that exist (in the order the
+// rebuild's merge needs), the ids are a permutation, and the state is finite.
+void Simulation::check_loaded() const {
+  using binary::corrupt;
+  const std::size_t n = p_.size();
+  if (n > UINT32_MAX) corrupt(std::to_string(n) + " particles");
+  for (const auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.fx, &p_.fy,
+                        &p_.fz, &p_.tx, &p_.ty, &p_.tz, &p_.mass, &p_.inv_mass, &p_.inv_inertia, &x0_, &y0_, &z0_})
+    if (a->size() != n) corrupt("particle arrays of different lengths");
+  if (p_.species.size() != n || include_.size() != n || ids_.size() != n) corrupt("particle arrays of different lengths");
+  // The wall's reference positions: set with its rotation, read (per particle) while it turns.
+  if (!(ref_x_.empty() && ref_y_.empty() && ref_z_.empty() && fixed_omega_ == 0.0) &&
+      (ref_x_.size() != n || ref_y_.size() != n || ref_z_.size() != n))
+    corrupt("wall reference positions");
+  for (std::size_t i = 0; i < n; ++i) {
+    // A fixed particle has infinite mass and 1/m = 0; a free one finite positive values.
+    const bool mass_ok = p_.inv_mass[i] == 0 ? p_.mass[i] == INFINITY && p_.inv_inertia[i] == 0
+                                             : p_.mass[i] > 0 && std::isfinite(p_.mass[i]) && p_.inv_mass[i] > 0 &&
+                                                   std::isfinite(p_.inv_mass[i]) && p_.inv_inertia[i] > 0 &&
+                                                   std::isfinite(p_.inv_inertia[i]);
+    if (!(p_.radius[i] > 0 && std::isfinite(p_.radius[i])) || !mass_ok)
+      corrupt("particle " + std::to_string(i) + ": radius or mass");
+    if (!std::isfinite(p_.x[i] + p_.y[i] + p_.z[i] + p_.vx[i] + p_.vy[i] + p_.vz[i] + p_.wx[i] + p_.wy[i] + p_.wz[i]))
+      corrupt("particle " + std::to_string(i) + ": non-finite state");
+    if (include_[i] > 1) corrupt("particle " + std::to_string(i) + ": search flag");
+  }
+  std::vector<std::uint8_t> seen(n, 0);
+  for (const std::uint32_t id : ids_) {
+    if (id >= n || seen[id]) corrupt("particle ids are not a permutation");
+    seen[id] = 1;
+  }
+  if (pair_history_.size() != pairs_.size()) corrupt("contact histories");
+  for (std::size_t k = 0; k < pairs_.size(); ++k)
+    if (pairs_[k].i >= pairs_[k].j || pairs_[k].j >= n || (k > 0 && !(pairs_[k - 1] < pairs_[k])))
+      corrupt("pair " + std::to_string(k));
+  for (const WallCandidate& w : wall_candidates_)
+    if (w.wall >= walls_.size() || w.i >= n) corrupt("wall contact of particle " + std::to_string(w.i));
+  if (active_fixed_ > n) corrupt("active wall particles");
+  if (!std::isfinite(time_) || !std::isfinite(fixed_omega_) || !std::isfinite(fixed_angle_)) corrupt("clocks");
 }
 
 }  // namespace dem

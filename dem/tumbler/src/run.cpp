@@ -138,7 +138,11 @@ class CaseRun {
   RunSummary finish();
   // Their parts.
   void add_windows(PassTracker& t) const;
-  void take_resumed_case();
+  void check_resumed_case();
+  void take_cost_settings(double checkpoint_skin);
+  void save_checkpoint();
+  std::string last_good_checkpoint() const;
+  void sabotage();
   void record_resume(const std::string& when);
   std::size_t sample(std::uint64_t k);
   void check_state() const;
@@ -154,6 +158,10 @@ class CaseRun {
   const bool tty_ = isatty(fileno(stderr)) != 0;      // progress rewritten in place, or one line each
   const Case c_;
   const std::string ckpt_, settle_ckpt_;
+  CheckpointIdentity id_;  // the checkpoints this run writes and accepts
+  // The rotation's checkpoints: rotation time of the last one this process wrote (< 0: none),
+  // and of the one it resumed from (< 0: it did not resume the rotation).
+  double saved_t_ = -1, resumed_t_ = -1;
   RunSummary sum_;
   RunState st_;
   PassTracker tracker_;
@@ -207,18 +215,47 @@ void CaseRun::add_windows(PassTracker& t) const {
   for (const auto& w : standard_windows(c_.rpm)) t.add_window(w);
 }
 
-// The skin and the thread count change only the cost (tests/scene): they may differ.
-void CaseRun::take_resumed_case() {
-  Case started = parse_case(read_attribute_string(o_.output + ".partial", "case_toml"), "the run's stored case");
-  const double old_skin = sim_->settings().skin;
+// Before anything is read or changed: the case must be the one the run file was started with,
+// apart from the skin and the thread count, which change only the cost (tests/scene). The run
+// file's run_id then names the checkpoints that belong to it.
+void CaseRun::check_resumed_case() {
+  const std::string partial = o_.output + ".partial";
+  if (!fs::exists(partial))
+    throw std::runtime_error("--resume: no partial run file " + partial + " (nothing to resume; start the run without --resume)");
+  Case started = parse_case(read_attribute_string(partial, "case_toml"), "the run's stored case");
   started.skin = c_.skin;
   started.threads = c_.threads;
   if (!same_case(started, c_))
     throw std::runtime_error("--resume: " + o_.case_path + " differs from the case this run was started with"
                              " (only [contact] skin_mm and [run] threads may change)");
+  id_ = checkpoint_identity(c_, has_attribute(partial, "run_id") ? read_attribute_string(partial, "run_id") : "");
+}
+
+void CaseRun::take_cost_settings(double checkpoint_skin) {
   sim_->set_cost_settings(settings_of(c_).skin, c_.threads);
-  if (sim_->settings().skin != old_skin)
-    log_ << "resuming with skin " << sim_->settings().skin * 1e3 << " mm (was " << old_skin * 1e3 << " mm)\n";
+  if (sim_->settings().skin != checkpoint_skin)
+    log_ << "resuming with skin " << sim_->settings().skin * 1e3 << " mm (was " << checkpoint_skin * 1e3 << " mm)\n";
+}
+
+// The rotation's checkpoint, once the monitors have passed the state it holds.
+void CaseRun::save_checkpoint() {
+  write_checkpoint(ckpt_, id_, *sim_, st_, tracker_, traj_);
+  saved_t_ = tk(sim_->steps() - st_.rotation_step0);
+}
+
+// What a monitor's diagnostic names to go back to. The run is deterministic: any checkpoint on
+// the way replays the failure bit for bit, so the one to inspect is the last one written before
+// the trouble, never the state the run resumed from when it failed before its next checkpoint.
+std::string CaseRun::last_good_checkpoint() const {
+  const bool prev = fs::exists(ckpt_ + ".prev");
+  if (saved_t_ >= 0)
+    return "the last good checkpoint is " + ckpt_ + " (t = " + std::to_string(saved_t_) + " s of rotation" +
+           (prev ? "; the one before it is " + ckpt_ + ".prev" : "") + ")";
+  if (resumed_t_ >= 0)
+    return "the run resumed from " + ckpt_ + " (t = " + std::to_string(resumed_t_) +
+           " s of rotation) and failed before its next checkpoint, so that checkpoint is not a good start; " +
+           (prev ? "the one before it is " + ckpt_ + ".prev" : "no earlier checkpoint is kept");
+  return "no checkpoint was written before it";
 }
 
 // Which build continued the run, from when: a run resumed on another binary is still one run
@@ -235,27 +272,31 @@ void CaseRun::record_resume(const std::string& when) {
 }
 
 void CaseRun::resume_rotation() {
-  std::ifstream f(ckpt_, std::ios::binary);
-  if (!f) throw std::runtime_error("--resume: no checkpoint " + ckpt_ + " (the run never reached one; start it again)");
-  st_ = load_state(f);
-  tracker_.load(f);
-  traj_.load(f);
+  if (!fs::exists(ckpt_)) throw std::runtime_error("--resume: no checkpoint " + ckpt_ + " (the run never reached one; start it again)");
+  check_resumed_case();
   sim_.emplace(Particles{}, c_.contact, settings_of(c_));  // load() brings the walls back
-  sim_->load(f);
-  take_resumed_case();
+  if (read_checkpoint(ckpt_, id_, *sim_, st_, tracker_, traj_))
+    log_ << "checkpoint " << ckpt_ << " predates checkpoint format 1 (no checksum or identity): checked against the run file's case only\n";
+  take_cost_settings(sim_->settings().skin);
   // Snapshots and profiles carry the rotation time tk(k) = k dt (k steps since rotation began),
   // not the simulation clock (which includes settling): trim by the same time.
   const double t_rotation = static_cast<double>(sim_->steps() - st_.rotation_step0) * c_.dt();
+  resumed_t_ = t_rotation;
   file_.emplace(RunFile::reopen(o_.output, t_rotation));
   record_resume("t = " + std::to_string(t_rotation) + " s of rotation");
   log_ << "resuming " << o_.output << " at t = " << t_rotation << " s of rotation (step " << sim_->steps() << ")\n";
+  if (o_.sabotage != RunOptions::Sabotage::none) sabotage();
 }
 
 SettlePoint CaseRun::resume_settling() {
   if (!o_.bed_in.empty()) throw std::runtime_error("--resume: this run fills and settles its own bed; drop --bed");
+  check_resumed_case();
   sim_.emplace(Particles{}, c_.contact, settings_of(c_));
-  const SettlePoint from = read_settle_checkpoint(settle_ckpt_, *sim_);
-  take_resumed_case();
+  bool legacy = false;
+  const SettlePoint from = read_settle_checkpoint(settle_ckpt_, id_, *sim_, legacy);
+  if (legacy)
+    log_ << "checkpoint " << settle_ckpt_ << " predates checkpoint format 1 (no checksum or identity): checked against the run file's case only\n";
+  take_cost_settings(sim_->settings().skin);
   file_.emplace(RunFile::reopen(o_.output, 0.0));
   record_resume("settling stage " + std::to_string(from.stage) + ", step " + std::to_string(from.step));
   log_ << "resuming " << o_.output << " while settling (stage " << from.stage << ", step " << from.step << ")\n";
@@ -276,7 +317,8 @@ void CaseRun::start_new() {
   sim_.emplace(build_scene(c_, std::move(bed)));
   const std::string scene_text = describe_scene(c_, *sim_);  // measures a rough wall: once
   const auto& bi = build_info();
-  Attributes attrs{{"case_toml", to_toml(c_)}, {"case_file", o_.case_path},
+  id_ = checkpoint_identity(c_, new_run_id());
+  Attributes attrs{{"case_toml", to_toml(c_)}, {"case_file", o_.case_path}, {"run_id", id_.run_id},
                    {"git_revision", bi.git_revision}, {"build_type", bi.build_type},
                    {"compiler", bi.compiler}, {"compiler_flags", bi.compiler_flags},
                    {"dt", c_.dt()}, {"gamma_n", sim_->law().gamma()},
@@ -293,8 +335,7 @@ void CaseRun::start_new() {
   if (o_.force)
     for (const std::string& f : side_outputs(o_.output, c_.rpm)) fs::remove(f);
   // An earlier run's checkpoints would be taken for this one's by a later --resume.
-  fs::remove(ckpt_);
-  fs::remove(settle_ckpt_);
+  for (const std::string& f : {ckpt_, ckpt_ + ".prev", settle_ckpt_}) fs::remove(f);
   log_ << "resolved case:\n" << to_toml(c_) << scene_text << std::flush;
 }
 
@@ -326,7 +367,7 @@ bool CaseRun::settle_bed(const SettlePoint& from) {
         now_at = at;
         const bool stop = stop_due();
         if (stop || std::chrono::duration<double>(Clock::now() - last_ckpt).count() > c_.checkpoint_wall_seconds) {
-          write_settle_checkpoint(settle_ckpt_, *sim_, at);
+          write_settle_checkpoint(settle_ckpt_, id_, *sim_, at);
           last_ckpt = Clock::now();
         }
         if (stop) stopped_at = at;
@@ -386,18 +427,21 @@ void CaseRun::begin_rotation() {
     throw std::runtime_error("non-finite particle state after settling; nothing to resume from");
   if (const std::size_t out = count_outside(sim_->particles(), outer0); out > 0)
     throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler after settling; nothing to resume from");
-  write_checkpoint(ckpt_, *sim_, st_, tracker_, traj_);
+  save_checkpoint();
   fs::remove(settle_ckpt_);  // the rotation's checkpoint supersedes it
-  if (o_.sabotage != RunOptions::Sabotage::none) {
-    Particles& p = sim_->particles();
-    std::size_t i = 0;
-    while (p.fixed(i)) ++i;
-    const Vec3 out = p.position(i) * (1.0 / norm(p.position(i)));
-    // Outward by 4R in one step, whatever the time step: beyond any wall before it can push back.
-    const double escape = 4.0 * c_.radius / c_.dt();
-    p.set_velocity(i, o_.sabotage == RunOptions::Sabotage::kick_outward ? out * escape : Vec3{NAN, 0.0, 0.0});
-    log_ << "verification: particle " << i << " sabotaged after the first checkpoint\n";
-  }
+  if (o_.sabotage != RunOptions::Sabotage::none) sabotage();
+}
+
+// Verification only (RunOptions::sabotage): right after the checkpoint the run started from.
+void CaseRun::sabotage() {
+  Particles& p = sim_->particles();
+  std::size_t i = 0;
+  while (p.fixed(i)) ++i;
+  const Vec3 out = p.position(i) * (1.0 / norm(p.position(i)));
+  // Outward by 4R in one step, whatever the time step: beyond any wall before it can push back.
+  const double escape = 4.0 * c_.radius / c_.dt();
+  p.set_velocity(i, o_.sabotage == RunOptions::Sabotage::kick_outward ? out * escape : Vec3{NAN, 0.0, 0.0});
+  log_ << "verification: particle " << i << " sabotaged after the checkpoint\n";
 }
 
 // One sample of the series at rotation step k; returns the particles outside.
@@ -441,10 +485,10 @@ void CaseRun::check_state() const {
   const double t_now = static_cast<double>(S.steps() - st_.rotation_step0) * c_.dt();
   if (!state_is_finite(S.particles()))
     throw std::runtime_error("non-finite particle state at t = " + std::to_string(t_now) +
-                             " s of rotation; the last good checkpoint is " + ckpt_);
+                             " s of rotation; " + last_good_checkpoint());
   if (const std::size_t out = count_outside(S.particles(), outer_); out > 0)
     throw std::runtime_error(std::to_string(out) + " particle(s) outside the tumbler at t = " +
-                             std::to_string(t_now) + " s; the last good checkpoint is " + ckpt_);
+                             std::to_string(t_now) + " s; " + last_good_checkpoint());
 }
 
 bool CaseRun::rotate() {
@@ -475,7 +519,7 @@ bool CaseRun::rotate() {
       S.run(next - k);
     } catch (const std::runtime_error& e) {  // e.g. a non-finite position met by the neighbour search
       throw std::runtime_error(std::string(e.what()) + " at t = " + std::to_string(tk(k)) +
-                               " s of rotation or later; the last good checkpoint is " + ckpt_);
+                               " s of rotation or later; " + last_good_checkpoint());
     }
     k = next;
     if (S.resorts() != resorts_seen) {
@@ -526,7 +570,7 @@ bool CaseRun::rotate() {
       check_state();
       file_->write_series(st_.series);
       file_->flush();
-      write_checkpoint(ckpt_, S, st_, tracker_, traj_);
+      save_checkpoint();
       last_ckpt = now;
     }
     if (stop_due()) {
@@ -543,7 +587,7 @@ void CaseRun::save_stopped() {
   if (!st_.series.empty()) file_->write_series(st_.series);
   check_state();
   file_->flush();
-  write_checkpoint(ckpt_, *sim_, st_, tracker_, traj_);
+  save_checkpoint();
   // The drift windows so far, as CSV: a closed window's table (the early one, once its last
   // passes have ended) is final, so a prediction from it can be made, and recorded, before the
   // run ends (docs/agreement.md). The finished run rewrites them.
@@ -609,6 +653,7 @@ RunSummary CaseRun::finish() {
   write_outputs(t);
   file_->finish();
   fs::remove(ckpt_);
+  fs::remove(ckpt_ + ".prev");
   sum_.completed = true;
   return sum_;
 }

@@ -1,20 +1,23 @@
 #include "run_checkpoint.hpp"
 
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
+#include <cstdio>
+#include <random>
+#include <sstream>
 
 #include "dem/engine/binary_io.hpp"
 
 namespace dem {
 
-namespace fs = std::filesystem;
-
 namespace {
+// The payloads' own markers (also the first bytes of a checkpoint from before the envelope).
 constexpr std::uint64_t kCkptMagic = 0x31545055534e5552ULL;    // "RUNSUPT1"
 constexpr std::uint64_t kSettleMagic = 0x31454c5454455353ULL;  // "SSETTLE1"
-}  // namespace
 
+// The payload must be read to its last byte: anything after it is damage.
+void expect_end(std::istream& in) {
+  if (in.peek() != std::char_traits<char>::eof()) binary::corrupt("bytes after the end of the state");
+}
+}  // namespace
 
 void save_state(std::ostream& o, const RunState& s) {
   using binary::put;
@@ -35,58 +38,102 @@ RunState load_state(std::istream& in) {
   RunState s;
   std::uint64_t magic = 0, n = 0;
   get(in, magic);
-  if (magic != kCkptMagic) throw std::runtime_error("not a tumbler run checkpoint");
+  if (magic != kCkptMagic) throw CheckpointError(CheckpointFault::foreign, "not a tumbler run checkpoint");
   get(in, n);
+  if (n > 256) binary::corrupt(std::to_string(n) + " series");
   for (std::uint64_t k = 0; k < n; ++k) {
     std::vector<char> name;
     binary::get_vec(in, name);
+    if (name.empty() || name.size() > 64) binary::corrupt("a series name of " + std::to_string(name.size()) + " bytes");
     binary::get_vec(in, s.series[std::string(name.begin(), name.end())]);
   }
   get(in, s.rotation_step0);
   get(in, s.energy0);
   get(in, s.ledger0);
   get(in, s.achieved_fill);
+  // Every series is sampled with the time (one that predates a series is shorter: NaN-padded).
+  const auto t = s.series.find("time");
+  for (const auto& [name, v] : s.series)
+    if (v.size() > (t == s.series.end() ? 0 : t->second.size())) binary::corrupt("series " + name + " is longer than the time");
   return s;
 }
 
-void write_settle_checkpoint(const std::string& path, const Simulation& sim, const SettlePoint& at) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
-    binary::put(f, kSettleMagic);
-    binary::put(f, at.stage);
-    binary::put(f, at.step);
-    sim.save(f);
-    if (!f) throw std::runtime_error("writing checkpoint " + tmp + " failed");
-  }
-  fs::rename(tmp, path);
-}
-SettlePoint read_settle_checkpoint(const std::string& path, Simulation& sim) {
-  std::ifstream f(path, std::ios::binary);
-  std::uint64_t magic = 0;
-  binary::get(f, magic);
-  if (!f || magic != kSettleMagic) throw std::runtime_error(path + " is not a tumbler settling checkpoint");
-  SettlePoint at;
-  binary::get(f, at.stage);
-  binary::get(f, at.step);
-  sim.load(f);
-  return at;
+CheckpointIdentity checkpoint_identity(const Case& c, const std::string& run_id) {
+  Case keyed = c;
+  keyed.skin = Case{}.skin;
+  keyed.threads = Case{}.threads;
+  return {static_cast<std::uint64_t>(c.seed), to_toml(keyed), run_id};
 }
 
-void write_checkpoint(const std::string& path, const Simulation& sim, const RunState& st,
-                      const PassTracker& tracker, const TrajectoryAverager& traj) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
-    save_state(f, st);
-    tracker.save(f);
-    traj.save(f);
-    sim.save(f);
-    if (!f) throw std::runtime_error("writing checkpoint " + tmp + " failed");
+std::string new_run_id() {
+  std::random_device rd;
+  std::string id;
+  for (int k = 0; k < 4; ++k) {
+    char word[9];
+    std::snprintf(word, sizeof word, "%08x", static_cast<unsigned>(rd()));
+    id += word;
   }
-  fs::rename(tmp, path);
+  return id;
+}
+
+void write_settle_checkpoint(const std::string& path, const CheckpointIdentity& id, const Simulation& sim,
+                             const SettlePoint& at) {
+  std::ostringstream o;
+  binary::put(o, kSettleMagic);
+  binary::put(o, at.stage);
+  binary::put(o, at.step);
+  sim.save(o);
+  write_checkpoint_file(path, CheckpointKind::settling, id, o.str());
+}
+
+SettlePoint read_settle_checkpoint(const std::string& path, const CheckpointIdentity& id, Simulation& sim, bool& legacy) {
+  const CheckpointPayload payload = read_checkpoint_file(path, CheckpointKind::settling, id, {kSettleMagic});
+  legacy = payload.legacy;
+  try {
+    std::istringstream in(payload.bytes);
+    std::uint64_t magic = 0;
+    binary::get(in, magic);
+    if (magic != kSettleMagic) throw CheckpointError(CheckpointFault::foreign, "not a tumbler settling checkpoint");
+    SettlePoint at;
+    binary::get(in, at.stage);
+    binary::get(in, at.step);
+    if (at.stage > kLastSettleStage) binary::corrupt("settling stage " + std::to_string(at.stage));
+    sim.load(in);
+    expect_end(in);
+    return at;
+  } catch (const CheckpointError& e) {
+    throw CheckpointError(e.fault(), path + ": " + e.what());
+  }
+}
+
+void write_checkpoint(const std::string& path, const CheckpointIdentity& id, const Simulation& sim,
+                      const RunState& st, const PassTracker& tracker, const TrajectoryAverager& traj) {
+  std::ostringstream o;
+  save_state(o, st);
+  tracker.save(o);
+  traj.save(o);
+  sim.save(o);
+  write_checkpoint_file(path, CheckpointKind::rotation, id, o.str(), /*keep_previous=*/true);
+}
+
+bool read_checkpoint(const std::string& path, const CheckpointIdentity& id, Simulation& sim, RunState& st,
+                     PassTracker& tracker, TrajectoryAverager& traj) {
+  const CheckpointPayload payload = read_checkpoint_file(path, CheckpointKind::rotation, id, {kCkptMagic});
+  try {
+    std::istringstream in(payload.bytes);
+    st = load_state(in);
+    tracker.load(in);
+    traj.load(in);
+    sim.load(in);
+    expect_end(in);
+    const std::size_t n = sim.particles().size();
+    if (tracker.particles() != n || traj.particles() != n)
+      binary::corrupt("the drift tracker or the trajectories hold another particle count than the simulation");
+    if (st.rotation_step0 > sim.steps()) binary::corrupt("rotation began after the checkpoint's step");
+  } catch (const CheckpointError& e) {
+    throw CheckpointError(e.fault(), path + ": " + e.what());
+  }
+  return payload.legacy;
 }
 
 }  // namespace dem

@@ -67,6 +67,7 @@ class PassTracker {
   // the passes before the resume, so they are not reported.
   bool windows_recorded() const { return windows_recorded_; }
   std::size_t in_layer() const;  // particles currently in the flowing layer
+  std::size_t particles() const { return flowing_.size(); }
   // The particles were reordered (Simulation::reorder): entry k takes old entry order[k].
   void permute(const std::vector<std::size_t>& order);
   // Exact state for the run's checkpoints.

@@ -67,6 +67,7 @@ class TrajectoryAverager {
   std::vector<AveragedTrajectory> result() const;
   const TrajectorySettings& settings() const { return s_; }
   std::size_t active() const { return active_.size(); }
+  std::size_t particles() const { return busy_.size(); }
   // The particles were reordered (Simulation::reorder): particle k is old particle order[k].
   void permute(const std::vector<std::size_t>& order);
   // Exact state for checkpoints (an optional section: recorded() is false after loading a

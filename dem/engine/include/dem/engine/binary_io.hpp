@@ -1,16 +1,35 @@
 // Raw binary reads and writes for checkpoints: trivially copyable values and vectors of them,
 // vectors prefixed with their length. Checkpoints are read back by the same build on the same
-// machine, so no byte-order or layout conversion is attempted; a short read throws.
+// machine, so no byte-order or layout conversion is attempted. A short read, a length beyond the
+// bytes left or a flag that is neither 0 nor 1 throws CheckpointError: the payload a checksum
+// passed can still be another program's (or, before format 1, damaged), and is never trusted.
 #pragma once
 
 #include <cstdint>
 #include <istream>
 #include <ostream>
-#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
+#include "dem/engine/checkpoint_file.hpp"
+
 namespace dem::binary {
+
+[[noreturn]] inline void truncated() { throw CheckpointError(CheckpointFault::truncated, "checkpoint is truncated"); }
+[[noreturn]] inline void corrupt(const std::string& what) {
+  throw CheckpointError(CheckpointFault::damaged, "checkpoint is damaged (" + what + ")");
+}
+
+// Bytes left to read, or UINT64_MAX where the stream cannot tell.
+inline std::uint64_t remaining(std::istream& in) {
+  const auto at = in.tellg();
+  if (at < 0) return UINT64_MAX;
+  in.seekg(0, std::ios::end);
+  const auto end = in.tellg();
+  in.seekg(at);
+  return end < at ? 0 : static_cast<std::uint64_t>(end - at);
+}
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -22,7 +41,15 @@ template <class T>
 void get(std::istream& in, T& v) {
   static_assert(std::is_trivially_copyable_v<T>);
   in.read(reinterpret_cast<char*>(&v), sizeof v);
-  if (!in) throw std::runtime_error("checkpoint is truncated");
+  if (!in) truncated();
+}
+
+// A bool as one byte that must be 0 or 1 (any other byte would be undefined behaviour as a bool).
+inline void get_flag(std::istream& in, bool& v) {
+  std::uint8_t b = 0;
+  get(in, b);
+  if (b > 1) corrupt("a flag reads " + std::to_string(b));
+  v = b != 0;
 }
 
 template <class T>
@@ -35,10 +62,10 @@ template <class T>
 void get_vec(std::istream& in, std::vector<T>& v) {
   std::uint64_t n = 0;
   get(in, n);
-  if (n > (1ULL << 34) / sizeof(T)) throw std::runtime_error("checkpoint is corrupt (array size)");
+  if (n > remaining(in) / sizeof(T)) corrupt("an array of " + std::to_string(n) + " elements, more than the bytes left");
   v.resize(n);
   in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  if (!in) throw std::runtime_error("checkpoint is truncated");
+  if (!in) truncated();
 }
 
 // Optional checkpoint sections: a section starts with its 8-byte tag. take_tag() reads the next

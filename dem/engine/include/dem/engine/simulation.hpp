@@ -319,6 +319,7 @@ class Simulation {
   std::vector<std::uint8_t> include_;
   std::size_t active_fixed_ = 0;  // wall particles near free ones (not counting the sentinel)
   void include_sentinel();
+  void check_loaded() const;  // load(): throws CheckpointError on an inconsistent state
   void place_fixed(double angle);
   void place_fixed_one(std::size_t i, double cos_a, double sin_a);
 

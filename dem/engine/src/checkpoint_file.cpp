@@ -1,0 +1,215 @@
+#include "dem/engine/checkpoint_file.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+
+namespace dem {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[8] = {'T', 'M', 'B', 'L', 'C', 'K', 'P', 'T'};
+constexpr std::size_t kHeader = 8 + 4 + 4 + 8 + 8;  // magic, format, kind, body bytes, checksum
+
+template <class T>
+void append(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+void append_text(std::string& out, const std::string& s) {
+  append(out, static_cast<std::uint64_t>(s.size()));
+  out += s;
+}
+
+// Reads from the checked bytes; a short read is a damaged checkpoint (the checksum matched, so
+// the writer wrote it so: another program's file).
+struct Cursor {
+  std::string_view bytes;
+  std::size_t at = 0;
+  const std::string& name;
+  template <class T>
+  T take() {
+    if (bytes.size() - at < sizeof(T)) throw CheckpointError(CheckpointFault::damaged, name + ": checkpoint is damaged (identity cut short)");
+    T v;
+    std::memcpy(&v, bytes.data() + at, sizeof v);
+    at += sizeof v;
+    return v;
+  }
+  std::string take_text() {
+    const auto n = take<std::uint64_t>();
+    if (n > bytes.size() - at) throw CheckpointError(CheckpointFault::damaged, name + ": checkpoint is damaged (identity cut short)");
+    std::string s(bytes.substr(at, n));
+    at += n;
+    return s;
+  }
+};
+
+// "section.key" → value, from the case text's "[section]" and "key = value" lines.
+std::map<std::string, std::string> case_keys(const std::string& text) {
+  std::map<std::string, std::string> keys;
+  std::istringstream in(text);
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    const auto eq = line.find(" = ");
+    if (eq == std::string::npos) continue;
+    keys[section + "." + line.substr(0, eq)] = line.substr(eq + 3);
+  }
+  return keys;
+}
+
+// The first key whose value differs between the checkpoint's case and this run's.
+std::string case_difference(const std::string& stored, const std::string& expected) {
+  const auto a = case_keys(stored), b = case_keys(expected);
+  for (const auto& [key, value] : b) {
+    const auto it = a.find(key);
+    if (it == a.end()) return key + " (absent from the checkpoint's case; " + value + " in this run's)";
+    if (it->second != value) return key + " (" + it->second + " in the checkpoint, " + value + " in this run's case)";
+  }
+  for (const auto& [key, value] : a)
+    if (!b.count(key)) return key + " (" + value + " in the checkpoint; absent from this run's case)";
+  return "the case text (same keys and values, different layout)";
+}
+
+}  // namespace
+
+const char* to_string(CheckpointFault f) {
+  switch (f) {
+    case CheckpointFault::damaged: return "damaged";
+    case CheckpointFault::truncated: return "truncated";
+    case CheckpointFault::foreign: return "foreign";
+    case CheckpointFault::incompatible: return "incompatible";
+  }
+  return "?";
+}
+
+CheckpointError::CheckpointError(CheckpointFault fault, const std::string& what)
+    : std::runtime_error(what), fault_(fault) {}
+
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string checkpoint_bytes(CheckpointKind kind, const CheckpointIdentity& id, std::string_view payload) {
+  std::string body;
+  append(body, id.seed);
+  append_text(body, id.case_text);
+  append_text(body, id.run_id);
+  body += payload;
+  std::string out(kMagic, sizeof kMagic);
+  append(out, kCheckpointFormat);
+  append(out, static_cast<std::uint32_t>(kind));
+  append(out, static_cast<std::uint64_t>(body.size()));
+  append(out, fnv1a64(body));
+  return out + body;
+}
+
+std::string checkpoint_payload(std::string_view file, const std::string& name, CheckpointKind kind,
+                               const CheckpointIdentity& expected) {
+  using F = CheckpointFault;
+  if (file.size() < sizeof kMagic || std::memcmp(file.data(), kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(file.size() < sizeof kMagic ? F::truncated : F::foreign,
+                          name + ": not a tumbler checkpoint (" +
+                              (file.size() < sizeof kMagic ? "truncated to " + std::to_string(file.size()) + " bytes"
+                                                           : std::string("no TMBLCKPT header")) + ")");
+  if (file.size() < kHeader)
+    throw CheckpointError(F::truncated, name + ": checkpoint is truncated (" + std::to_string(file.size()) +
+                                            " bytes, shorter than its header)");
+  std::uint32_t format = 0, stored_kind = 0;
+  std::uint64_t body_bytes = 0, checksum = 0;
+  std::memcpy(&format, file.data() + 8, 4);
+  std::memcpy(&stored_kind, file.data() + 12, 4);
+  std::memcpy(&body_bytes, file.data() + 16, 8);
+  std::memcpy(&checksum, file.data() + 24, 8);
+  const std::string_view body = file.substr(kHeader);
+  // The checksum first: a flipped bit in the format, kind or length fields is damage, not an
+  // incompatibility.
+  if (fnv1a64(body) != checksum) {
+    if (body.size() < body_bytes)
+      throw CheckpointError(F::truncated, name + ": checkpoint is truncated (" + std::to_string(file.size()) +
+                                              " bytes; its header promises " + std::to_string(kHeader + body_bytes) + ")");
+    throw CheckpointError(F::damaged, name + ": checkpoint is damaged (checksum mismatch)");
+  }
+  if (format != kCheckpointFormat)
+    throw CheckpointError(F::incompatible, name + ": checkpoint format " + std::to_string(format) +
+                                               "; this build reads format " + std::to_string(kCheckpointFormat));
+  if (stored_kind != static_cast<std::uint32_t>(kind))
+    throw CheckpointError(F::foreign, name + ": checkpoint of another kind (" +
+                                          (stored_kind == 1 ? "rotation" : stored_kind == 2 ? "settling" : "unknown") +
+                                          "; expected " + (kind == CheckpointKind::rotation ? "rotation" : "settling") + ")");
+  Cursor c{body, 0, name};
+  CheckpointIdentity id;
+  id.seed = c.take<std::uint64_t>();
+  id.case_text = c.take_text();
+  id.run_id = c.take_text();
+  if (body.size() != body_bytes) throw CheckpointError(F::damaged, name + ": checkpoint is damaged (its size)");
+  if (id.seed != expected.seed)
+    throw CheckpointError(F::foreign, name + ": checkpoint of another run: run.seed (" + std::to_string(id.seed) +
+                                          " in the checkpoint, " + std::to_string(expected.seed) + " in this run's case)");
+  if (id.case_text != expected.case_text)
+    throw CheckpointError(F::foreign, name + ": checkpoint of another case: " + case_difference(id.case_text, expected.case_text));
+  if (id.run_id != expected.run_id)
+    throw CheckpointError(F::foreign, name + ": checkpoint of another run file (run_id " + id.run_id +
+                                          "; the run file's is " + expected.run_id + ")");
+  return std::string(body.substr(c.at));
+}
+
+CheckpointIdentity checkpoint_identity_of(std::string_view file) {
+  const std::string name = "checkpoint";
+  if (file.size() < kHeader || std::memcmp(file.data(), kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(CheckpointFault::foreign, "not a tumbler checkpoint (no TMBLCKPT header)");
+  Cursor c{file.substr(kHeader), 0, name};
+  CheckpointIdentity id;
+  id.seed = c.take<std::uint64_t>();
+  id.case_text = c.take_text();
+  id.run_id = c.take_text();
+  return id;
+}
+
+void write_checkpoint_file(const std::string& path, CheckpointKind kind, const CheckpointIdentity& id,
+                           std::string_view payload, bool keep_previous) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
+    const std::string bytes = checkpoint_bytes(kind, id, payload);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    f.flush();
+    if (!f) throw std::runtime_error("writing checkpoint " + tmp + " failed");
+  }
+  if (keep_previous && fs::exists(path)) fs::rename(path, path + ".prev");
+  fs::rename(tmp, path);
+}
+
+CheckpointPayload read_checkpoint_file(const std::string& path, CheckpointKind kind, const CheckpointIdentity& expected,
+                                       std::initializer_list<std::uint64_t> legacy_magics) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot read checkpoint " + path);
+  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (f.bad()) throw std::runtime_error("reading checkpoint " + path + " failed");
+  std::uint64_t head = 0;
+  if (bytes.size() >= sizeof head) std::memcpy(&head, bytes.data(), sizeof head);
+  for (const std::uint64_t m : legacy_magics)
+    if (head == m) {
+      if (!expected.run_id.empty())
+        throw CheckpointError(CheckpointFault::foreign,
+                              path + ": checkpoint without identity (written before format 1) cannot belong to this run file (run_id " +
+                                  expected.run_id + ")");
+      return {std::move(bytes), true};
+    }
+  return {checkpoint_payload(bytes, path, kind, expected), false};
+}
+
+}  // namespace dem
