@@ -73,7 +73,9 @@ void add_run_command(CLI::App& root) {
   cmd->add_flag("--resume", o->resume, "continue a killed run from its checkpoint");
   cmd->add_option("--bed", o->bed_in, "start from a settled bed file instead of filling")->check(CLI::ExistingFile);
   cmd->add_option("--save-bed", o->bed_out, "write the settled bed to this file");
-  cmd->add_option("--stop-after", o->stop_after_wall_seconds, "stop after this many wall seconds (resumable)");
+  auto* stop_after = cmd->add_option("--stop-after", o->stop_after_wall_seconds,
+                                     "stop after this many wall seconds, pouring and settling included (resumable "
+                                     "once the run file exists)");
   cmd->add_flag("--until-settled", o->until_settled, "end the run as soon as the settled test passes (checked every 5 s from t = 100 s)");
   cmd->add_flag("--no-pictures", *no_pictures, "skip the PNG pictures");
   cmd->add_flag("--quiet", *quiet, "no progress line");
@@ -85,9 +87,9 @@ void add_run_command(CLI::App& root) {
   auto threads = std::make_shared<int>(0);
   cmd->add_option("--threads", *threads, "OpenMP threads (the same as --set run.threads=N; changes no bit)")
       ->check(CLI::Range(1, 256));
-  cmd->callback([o, no_pictures, quiet, threads] {
+  cmd->callback([o, no_pictures, quiet, threads, stop_after] {
     if (*threads > 0) o->overrides.push_back("run.threads=" + std::to_string(*threads));
-    if (o->stop_after_wall_seconds != 0 && !(o->stop_after_wall_seconds > 0 && std::isfinite(o->stop_after_wall_seconds)))
+    if (stop_after->count() > 0 && !(o->stop_after_wall_seconds > 0 && std::isfinite(o->stop_after_wall_seconds)))
       throw std::invalid_argument("--stop-after = " + std::to_string(o->stop_after_wall_seconds) +
                                   ": must be a finite number of wall seconds > 0");
     if (o->output.empty()) o->output = std::filesystem::path(o->case_path).stem().string() + ".h5";

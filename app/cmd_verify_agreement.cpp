@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "dem/io/outputs.hpp"
 #include "pipeline/agreement.hpp"
 #include "pipeline/pipeline_report.hpp"
 #include "reduced/output.hpp"
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 
 void add_verify_agreement(CLI::App& verify_cmd) {
   struct Options {
-    bool quick = false;
+    bool quick = false, force = false;
     std::vector<std::string> cases;
     std::string out = "agreement-quick", runs, settings, output, csv;
   };
@@ -38,6 +39,7 @@ void add_verify_agreement(CLI::App& verify_cmd) {
   cmd->add_option("--output", o->output, "--runs: also write the table to this markdown file")->needs(runs);
   cmd->add_option("--csv", o->csv, "--runs: also write one row per run and window to this CSV file "
                                     "(docs/data/agreement-runs.csv)")->needs(runs);
+  cmd->add_flag("--force", o->force, "replace an existing --output or --csv this command wrote");
   cmd->callback([o] {
     if (!o->quick && o->runs.empty())
       throw std::invalid_argument("verify agreement: give --quick (with --cases) or --runs DIR");
@@ -67,8 +69,16 @@ void add_verify_agreement(CLI::App& verify_cmd) {
     const std::vector<RunRecord> records = evaluate_runs(o->runs, s, running, failed);
     const std::string table = agreement_table(records, running, failed, s);
     std::cout << table;
-    if (!o->output.empty()) reduced::write_text_atomically(o->output, table);
-    if (!o->csv.empty()) reduced::write_text_atomically(o->csv, agreement_csv(records));
+    // Replaced only with --force, and only a table this command wrote (same first line).
+    const std::string csv = agreement_csv(records);
+    if (!o->output.empty()) {
+      dem::claim_output({o->output, dem::OutputKind::text, table.substr(0, table.find('\n'))}, o->force, {o->runs});
+      reduced::write_text_atomically(o->output, table);
+    }
+    if (!o->csv.empty()) {
+      dem::claim_output({o->csv, dem::OutputKind::text, csv.substr(0, csv.find('\n'))}, o->force, {o->runs});
+      reduced::write_text_atomically(o->csv, csv);
+    }
   });
 }
 

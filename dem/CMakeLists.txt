@@ -34,6 +34,7 @@ dem_layer(io
   io/src/png_io.cpp
   io/src/pictures.cpp
   io/src/plots.cpp
+  io/src/outputs.cpp
 )
 target_link_libraries(dem_io PUBLIC dem_engine h5 PRIVATE PNG::PNG)
 
@@ -54,6 +55,7 @@ dem_layer(tumbler
   tumbler/src/scene.cpp
   tumbler/src/run.cpp
   tumbler/src/run_checkpoint.cpp
+  tumbler/src/run_cost.cpp
   tumbler/src/combine.cpp
   tumbler/src/trajectory_output.cpp
 )

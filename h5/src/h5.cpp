@@ -35,8 +35,10 @@ Handle open_file(const std::string& path, bool writable) {
 
 Handle create_file(const std::string& path) {
   quiet();
-  return Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "cannot create HDF5 file " + path),
-                H5Fclose);
+  Handle f(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "cannot create HDF5 file " + path),
+           H5Fclose);
+  write_attribute(f.get(), "written_by", std::string(kWrittenBy));
+  return f;
 }
 
 Handle open_group(hid_t loc, const std::string& name) {

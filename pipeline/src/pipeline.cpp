@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "dem/analysis/drift.hpp"
+#include "dem/io/outputs.hpp"
 #include "dem/tumbler/run.hpp"
 #include "pipeline/pipeline_report.hpp"
 
@@ -14,12 +16,29 @@ namespace pipeline {
 
 namespace fs = std::filesystem;
 
+namespace {
+constexpr const char* kQuickCaseHeader = "# written by tumbler pipeline --quick from ";
+std::string read_text(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+}  // namespace
+
 double quick_duration(double rpm) { return dem::kLateWindowTurns * 60.0 / rpm + 3.0; }
 
 PipelineResult run_pipeline(const PipelineOptions& o, std::ostream& log) {
   const AgreementSettings s =
       read_agreement_settings(o.settings_path.empty() ? default_agreement_settings_path() : o.settings_path);
-  fs::create_directories(o.out_dir);
+  // Before anything is written: the folder, and the run file the rest of its contents go with.
+  // Without --force (or --resume) an earlier pipeline's folder is left alone; with it, only a
+  // run file this program wrote is replaced (the run checks its own sidecars).
+  dem::claim_output_dir(o.out_dir, {o.case_path});
+  const std::string run_h5 = (fs::path(o.out_dir) / "run.h5").string();
+  if (!o.resume)
+    for (const std::string& f : {run_h5, run_h5 + ".partial"})
+      dem::claim_output({f, dem::OutputKind::hdf5}, o.force, {o.case_path});
   PipelineResult r;
   r.quick = o.quick;
   r.case_used = o.case_path;
@@ -29,12 +48,17 @@ PipelineResult run_pipeline(const PipelineOptions& o, std::ostream& log) {
     if (c.duration > d) c.duration = d;
     c.snapshot_interval = std::min(c.snapshot_interval, c.duration);
     r.case_used = (fs::path(o.out_dir) / (c.name + "-quick.toml")).string();
-    std::ofstream f(r.case_used);
-    f << "# written by tumbler pipeline --quick from " << o.case_path << " (rotation capped at "
-      << d << " s)\n" << dem::to_toml(c);
-    if (!f) throw std::runtime_error("cannot write " + r.case_used);
+    std::ostringstream text;
+    text << kQuickCaseHeader << o.case_path << " (rotation capped at " << d << " s)\n" << dem::to_toml(c);
+    // Rewritten only when it changes (a resumed run reads the same file).
+    if (!fs::exists(r.case_used) || read_text(r.case_used) != text.str()) {
+      dem::claim_output({r.case_used, dem::OutputKind::text, kQuickCaseHeader}, o.force, {o.case_path});
+      std::ofstream f(r.case_used);
+      f << text.str();
+      if (!f) throw std::runtime_error("cannot write " + r.case_used);
+    }
   }
-  r.run_file = (fs::path(o.out_dir) / "run.h5").string();
+  r.run_file = run_h5;
   log << "[1/4] DEM run of " << r.case_used << " -> " << r.run_file << " (" << c.duration
       << " s of rotation; drift windows: entries 2-6 s and t >= " << dem::kLateWindowTurns * 60.0 / c.rpm
       << " s)\n" << std::flush;

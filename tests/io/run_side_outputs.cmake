@@ -1,5 +1,6 @@
 # What `tumbler run` leaves beside its run file. (1) --force removes an earlier run's pictures and
-# drift tables, so none can pass for the new run's; without --force they are never overwritten. (2) A picture that cannot be drawn (gnuplot
+# drift tables, so none can pass for the new run's; without --force they are never overwritten;
+# --force replaces nothing this program did not write. (2) A picture that cannot be drawn (gnuplot
 # not on PATH) is reported, and the run file still completes: the data are all there.
 # Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
 file(READ ${CASE} text)
@@ -11,11 +12,16 @@ file(WRITE ${WORKDIR}/short.toml "${text}")
 string(REPLACE "pictures = true" "pictures = false" quiet_text "${text}")
 file(WRITE ${WORKDIR}/no-pictures.toml "${quiet_text}")
 
-# (1) stale side outputs of an earlier run under the same name
+# (1) stale side outputs of an earlier run under the same name: the earlier run file is a real
+# one (this program's), its pictures and tables are stale stand-ins
+execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/no-pictures.toml --out ${WORKDIR}/run.h5 --quiet
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the earlier run failed:\n${err}")
+endif()
 foreach(stale run_index.png run_surface.png run_drift.csv run_drift_early.csv)
   file(WRITE ${WORKDIR}/${stale} "from an earlier run")
 endforeach()
-file(WRITE ${WORKDIR}/run.h5 "an earlier run file")
 execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/no-pictures.toml --out ${WORKDIR}/run.h5 --quiet
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)
@@ -39,6 +45,26 @@ foreach(f run_drift.csv run_drift_early.csv)
     endif()
   endif()
 endforeach()
+
+# (1a) --force replaces only what this program wrote: not another program's file, not a folder,
+# not the case file itself; each is named and left as it was
+file(WRITE ${WORKDIR}/theirs.h5 "not a tumbler run file")
+file(MAKE_DIRECTORY ${WORKDIR}/folder.h5)
+foreach(target theirs.h5 folder.h5 no-pictures.toml)
+  execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/no-pictures.toml --out ${WORKDIR}/${target} --quiet --force
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0 OR NOT err MATCHES "${target}")
+    message(FATAL_ERROR "--force --out ${target} was not refused naming it:\n${err}")
+  endif()
+endforeach()
+file(READ ${WORKDIR}/theirs.h5 content)
+if(NOT content STREQUAL "not a tumbler run file" OR NOT IS_DIRECTORY ${WORKDIR}/folder.h5)
+  message(FATAL_ERROR "a refused --force changed what it refused to replace")
+endif()
+file(READ ${WORKDIR}/no-pictures.toml content)
+if(NOT content STREQUAL "${quiet_text}")
+  message(FATAL_ERROR "a refused --force changed the case file")
+endif()
 
 # (1b) without --force, an earlier run's picture is not overwritten: the run is refused at once
 file(WRITE ${WORKDIR}/fresh_index.png "from an earlier run")

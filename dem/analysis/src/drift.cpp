@@ -203,8 +203,7 @@ void write_drift_csv(const std::string& path, const DriftColumns& d) {
   {
     std::ofstream f(tmp);
     if (!f) throw std::runtime_error("cannot write " + tmp);
-    f << "x_m,mean_dx_small_m,mean_dx_large_m,var_dx_small_m2,var_dx_large_m2,pass_period_s,"
-         "pass_period_small_s,pass_period_large_s,n_small,n_large\n";
+    f << kDriftCsvHeader << "\n";
     char line[512];
     for (std::size_t k = 0; k < d.x_m.size(); ++k) {
       std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.0f,%.0f\n",

@@ -118,6 +118,7 @@ RunFile RunFile::create(const std::string& path, bool force, const Attributes& a
   const hid_t id = H5Fcreate(partial.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
   RunFile f(path, check(id, "cannot create " + partial));
   f.set_attribute("complete", std::int64_t{0});
+  h5::write_attribute(f.file_, "written_by", std::string(h5::kWrittenBy));
   for (const auto& [name, value] : attrs) h5::write_attribute(f.file_, name, value);
   h5::create_group(f.file_, "snapshots");
   h5::create_group(f.file_, "profiles");

@@ -16,10 +16,12 @@
 #include "dem/analysis/analysis.hpp"
 #include "dem/analysis/drift.hpp"
 #include "dem/analysis/trajectories.hpp"
+#include "dem/io/outputs.hpp"
 #include "dem/io/pictures.hpp"
 #include "dem/io/provenance.hpp"
 #include "dem/io/run_file.hpp"
 #include "dem/tumbler/filling.hpp"
+#include "dem/tumbler/run_cost.hpp"
 #include "dem/tumbler/scene.hpp"
 #include "dem/tumbler/trajectory_output.hpp"
 #include "run_checkpoint.hpp"
@@ -128,7 +130,7 @@ class CaseRun {
 
  private:
   // Stages.
-  void start_new();
+  bool start_new();  // false: stopped (--stop-after) while pouring
   void resume_rotation();
   SettlePoint resume_settling();
   bool settle_bed(const SettlePoint& from);  // false: stopped while settling
@@ -138,6 +140,7 @@ class CaseRun {
   RunSummary finish();
   // Their parts.
   void add_windows(PassTracker& t) const;
+  void claim_outputs() const;
   void check_resumed_case();
   void take_cost_settings(double checkpoint_skin);
   void save_checkpoint();
@@ -169,6 +172,7 @@ class CaseRun {
   TrajectorySettings traj_settings_;
   TrajectoryAverager traj_;
   const std::vector<double> planes_;  // the axial profiles' planes x
+  std::optional<OutputLock> lock_;  // one process writes the output at a time
   std::optional<Simulation> sim_;
   std::optional<RunFile> file_;
   // The rotation: steps in [start_step_, total_) since it began; particles farther than outer_
@@ -193,6 +197,11 @@ CaseRun::CaseRun(const RunOptions& o, std::ostream& log)
 }
 
 RunSummary CaseRun::run() {
+  // Cost first: nothing is allocated or written for a case this machine cannot hold.
+  const RunCost cost = estimate_cost(c_);
+  check_fits_memory(cost, available_memory_bytes());
+  log_ << cost.describe() << "\n";
+  lock_.emplace(o_.output);
   // A run killed while settling has only the settling checkpoint: --resume continues the settle.
   const bool resume_settle = o_.resume && !fs::exists(ckpt_) && fs::exists(settle_ckpt_);
   if (o_.resume && !resume_settle) {
@@ -200,7 +209,7 @@ RunSummary CaseRun::run() {
   } else {
     SettlePoint settled_from;
     if (resume_settle) settled_from = resume_settling();
-    else start_new();
+    else if (!start_new()) return sum_;  // stopped while pouring: nothing written
     if (o_.bed_in.empty() && !settle_bed(settled_from)) return sum_;  // RunFile closes as .partial
     begin_rotation();
   }
@@ -303,14 +312,45 @@ SettlePoint CaseRun::resume_settling() {
   return from;
 }
 
-void CaseRun::start_new() {
+// Before a new run writes anything: without --force nothing of an earlier run is overwritten;
+// with it, only what this program wrote is replaced (the run file and its partial, recognised by
+// their attributes, then the pictures and tables beside them); the case and the bed are never
+// written onto.
+void CaseRun::claim_outputs() const {
+  const std::vector<std::string> inputs{o_.case_path, o_.bed_in};
+  const std::string partial = o_.output + ".partial";
+  if (!o_.force && fs::exists(partial) && !fs::exists(o_.output))
+    throw RunFileError(partial + " exists: a run that did not finish; continue it with --resume or start over with --force");
+  claim_output({o_.output, OutputKind::hdf5}, o_.force, inputs);
+  claim_output({partial, OutputKind::hdf5}, o_.force, inputs);
+  const bool ours = fs::exists(o_.output) || fs::exists(partial);  // and recognised, or refused above
+  std::vector<std::string> beside = side_outputs(o_.output, c_.rpm);
+  beside.push_back(base_of(o_.output) + ".xmf");
+  for (const std::string& f : beside) {
+    if (!o_.force && fs::exists(f)) throw RunFileError(f + " exists (an earlier run's); refusing to overwrite it (use --force to replace it)");
+    const bool png = f.size() > 4 && f.compare(f.size() - 4, 4, ".png") == 0;
+    const bool xmf = f.size() > 4 && f.compare(f.size() - 4, 4, ".xmf") == 0;
+    claim_output({f, ours ? OutputKind::sidecar : png ? OutputKind::png : OutputKind::text,
+                  xmf ? "<?xml version=\"1.0\" ?>" : kDriftCsvHeader},
+                 o_.force, inputs);
+  }
+  if (!o_.bed_out.empty()) claim_output({o_.bed_out, OutputKind::text, kBedHeader}, o_.force, inputs);
+}
+
+bool CaseRun::start_new() {
+  claim_outputs();  // before the pour, which can take a while
   Particles bed;
   std::string loose_start;
   if (!o_.bed_in.empty()) {
     bed = read_bed_file(o_.bed_in, c_.density);
     check_bed(bed, c_, "--bed " + o_.bed_in);
   } else {
-    PouredBed poured = pour_loose_bed(c_, c_.seed, log_);
+    PouredBed poured = pour_loose_bed(c_, c_.seed, log_, [this] { return stop_due(); });
+    if (poured.stopped) {
+      log_ << "stopped after " << since_start() << " s wall while pouring the loose bed (stage " << poured.stages + 1
+           << "): nothing was written, and pouring is not resumable; start the run again with a longer --stop-after\n";
+      return false;
+    }
     bed = std::move(poured.bed);
     loose_start = poured.description;
   }
@@ -326,17 +366,13 @@ void CaseRun::start_new() {
                    {"scene", scene_text},
                    {"bed", o_.bed_in.empty() ? "filled (loose start " + loose_start + ") and settled by the run"
                                              : "read from " + o_.bed_in + " (not settled again)"}};
-  // (An existing run file or .partial gets RunFile::create's own advice, --resume among it.)
-  if (!o_.force && !fs::exists(o_.output) && !fs::exists(o_.output + ".partial"))
-    for (const std::string& f : side_outputs(o_.output, c_.rpm))
-      if (fs::exists(f))
-        throw RunFileError(f + " exists (an earlier run's); refusing to overwrite it (use --force to replace it)");
   file_.emplace(RunFile::create(o_.output, o_.force, attrs));
   if (o_.force)
     for (const std::string& f : side_outputs(o_.output, c_.rpm)) fs::remove(f);
   // An earlier run's checkpoints would be taken for this one's by a later --resume.
   for (const std::string& f : {ckpt_, ckpt_ + ".prev", settle_ckpt_}) fs::remove(f);
   log_ << "resolved case:\n" << to_toml(c_) << scene_text << std::flush;
+  return true;
 }
 
 bool CaseRun::settle_bed(const SettlePoint& from) {

@@ -118,7 +118,7 @@ Particles without(const Particles& p, const std::vector<char>& removed, double d
 }
 }  // namespace
 
-PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log) {
+PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log, const std::function<bool()>& stop) {
   const LooseBlocks blocks = loose_blocks(c, seed);
   PouredBed out;
   Particles& bed = out.bed;
@@ -139,7 +139,13 @@ PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log) {
                                   " blocks placed; lower tumbler.fill");
     Simulation sim = build_scene(c, std::move(bed));
     sim.set_contact(soft, soft.collision_time / 20.0);
-    sim.run(steps);
+    for (std::uint64_t k = 0; k < steps; k += 2000) {  // in chunks, so that --stop-after holds here too
+      if (stop && stop()) {
+        out.stopped = true;
+        return out;
+      }
+      sim.run(std::min<std::uint64_t>(2000, steps - k));
+    }
     bed = without(sim.particles(), std::vector<char>(sim.particles().size(), 0), c.density);
     double top = -c.radius;
     for (std::size_t i = 0; i < bed.size(); ++i) top = std::max(top, bed.z[i] + bed.radius[i]);
@@ -307,7 +313,7 @@ std::string describe_scene(const Case& c, const Simulation& sim) {
 }
 
 void write_bed(std::ostream& out, const Particles& p) {
-  out << "# tumbler bed v1: species radius_m x y z vx vy vz wx wy wz (free particles only)\n";
+  out << kBedHeader << "\n";
   char line[512];
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.fixed(i)) continue;

@@ -48,8 +48,12 @@ class Handle {
   herr_t (*closer_)(hid_t) = nullptr;
 };
 
+// Every HDF5 file the project writes carries this root attribute, written_by: --force replaces
+// only files that have it (dem/io/outputs.hpp).
+inline constexpr const char* kWrittenBy = "tumbler";
+
 Handle open_file(const std::string& path, bool writable);
-Handle create_file(const std::string& path);  // truncates an existing file
+Handle create_file(const std::string& path);  // truncates an existing file; sets written_by
 Handle open_group(hid_t loc, const std::string& name);
 Handle create_group(hid_t loc, const std::string& name);  // intermediate groups too
 bool exists(hid_t loc, const std::string& path);           // every component of a /-path

@@ -98,6 +98,9 @@ class PassTracker {
 };
 
 // CSV with the reduced model's header (x_m, mean_dx_small_m, ...), written via a temporary file.
+inline constexpr const char* kDriftCsvHeader =
+    "x_m,mean_dx_small_m,mean_dx_large_m,var_dx_small_m2,var_dx_large_m2,pass_period_s,"
+    "pass_period_small_s,pass_period_large_s,n_small,n_large";
 void write_drift_csv(const std::string& path, const DriftColumns& d);
 
 }  // namespace dem

@@ -63,8 +63,10 @@ struct PouredBed {
   int stages = 1;
   std::size_t last_stage_first = 0;  // the last stage's particles are bed[last_stage_first, size)
   std::string description;           // "placed at once" or "poured in stages of A + B + ... blocks"
+  bool stopped = false;              // `stop` said so between two 2000-step chunks: no bed
 };
-PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log);
+PouredBed pour_loose_bed(const Case& c, std::uint64_t seed, std::ostream& log,
+                         const std::function<bool()>& stop = {});
 
 // particles.trim_to_fill: the loose bed holds kTrimSurplus more solid than packing_fraction
 // gives (bed_counts, filling.hpp); once it has settled, its highest particles are removed, each species in
@@ -101,5 +103,6 @@ Particles read_bed_file(const std::string& path, double density);
 // size its species cannot have.
 void check_bed(const Particles& bed, const Case& c, const std::string& source);
 void write_bed_file(const std::string& path, const Particles& p);
+inline constexpr const char* kBedHeader = "# tumbler bed v1: species radius_m x y z vx vy vz wx wy wz (free particles only)";
 
 }  // namespace dem

@@ -1,0 +1,130 @@
+#include "dem/io/outputs.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "h5/h5.hpp"
+
+namespace dem {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kPngSignature[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+
+std::string head_of(const std::string& path, std::size_t n) {
+  std::ifstream f(path, std::ios::binary);
+  std::string s(n, '\0');
+  f.read(s.data(), static_cast<std::streamsize>(n));
+  s.resize(static_cast<std::size_t>(f.gcount()));
+  return s;
+}
+
+bool hdf5_by_tumbler(const std::string& path) {
+  if (H5Fis_hdf5(path.c_str()) <= 0) return false;
+  try {
+    const h5::Handle f = h5::open_file(path, false);
+    const auto has = [&](const char* name) { return H5Aexists(f.get(), name) > 0; };
+    if (has("written_by")) {
+      const auto v = h5::read_attribute(f.get(), "written_by");
+      return std::holds_alternative<std::string>(v) && std::get<std::string>(v).rfind("tumbler", 0) == 0;
+    }
+    // Written before the attribute: a run file, or a reduced-model prediction.
+    return (has("case_toml") && has("git_revision")) || (has("pattern") && has("solver_stats"));
+  } catch (const h5::Error&) {
+    return false;
+  }
+}
+
+// Pictures (ours, and gnuplot's for us) carry no writer field: a PNG file at the path a command
+// draws to is taken for an earlier picture; anything else there is refused.
+bool png_file(const std::string& path) { return head_of(path, 8) == std::string(kPngSignature, 8); }
+
+bool same_file(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::equivalent(a, b, ec) && !ec;
+}
+
+}  // namespace
+
+bool written_by_tumbler(const std::string& path, OutputKind kind, const std::string& header) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  switch (kind) {
+    case OutputKind::hdf5: return hdf5_by_tumbler(path);
+    case OutputKind::png: return png_file(path);
+    case OutputKind::text: {
+      return !header.empty() && head_of(path, header.size()) == header;
+    }
+    case OutputKind::sidecar: return true;
+  }
+  return false;
+}
+
+void claim_output(const OutputClaim& out, bool force, const std::vector<std::string>& inputs) {
+  const fs::path p(out.path);
+  for (const std::string& in : inputs)
+    if (!in.empty() && same_file(p, in))
+      throw OutputError(out.path + " is an input of this command (" + in + "); refusing to write onto it");
+  std::error_code ec;
+  const auto st = fs::status(p, ec);
+  if (fs::exists(st)) {
+    if (fs::is_directory(st)) throw OutputError(out.path + " is a folder; refusing to replace it (name a file)");
+    if (!fs::is_regular_file(st)) throw OutputError(out.path + " is not a regular file (a device or socket?); refusing to replace it");
+    if (!force) throw OutputError(out.path + " exists; refusing to overwrite it (use --force to replace it)");
+    if (!written_by_tumbler(out.path, out.kind, out.header))
+      throw OutputError(out.path + " exists and was not written by tumbler (it is not the kind of file this command writes); "
+                        "refusing to replace it, also with --force");
+  }
+  const fs::path dir = p.parent_path();
+  if (!dir.empty() && !fs::exists(dir)) {
+    fs::create_directories(dir, ec);
+    if (ec) throw OutputError("cannot create the folder " + dir.string() + " for " + out.path + ": " + ec.message());
+  } else if (!dir.empty() && !fs::is_directory(dir)) {
+    throw OutputError(out.path + ": " + dir.string() + " is not a folder");
+  }
+}
+
+void claim_output_dir(const std::string& dir, const std::vector<std::string>& inputs) {
+  for (const std::string& in : inputs)
+    if (!in.empty() && same_file(dir, in)) throw OutputError(dir + " is an input of this command; refusing to write into it");
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir)) throw OutputError(dir + " exists and is not a folder; refusing to replace it");
+    return;
+  }
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError("cannot create the folder " + dir + ": " + ec.message());
+}
+
+OutputLock::OutputLock(const std::string& path) : lock_path_(path + ".lock") {
+  const fs::path dir = fs::path(lock_path_).parent_path();
+  if (!dir.empty() && !fs::exists(dir)) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw OutputError("cannot create the folder " + dir.string() + " for " + path + ": " + ec.message());
+  }
+  fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw OutputError("cannot create the lock " + lock_path_ + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw OutputError(path + " is being written by another tumbler process (it holds " + lock_path_ +
+                      "); refusing to write it at the same time");
+  }
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ < 0) return;
+  ::unlink(lock_path_.c_str());
+  ::close(fd_);
+}
+
+}  // namespace dem
