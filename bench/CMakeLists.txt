@@ -1,7 +1,7 @@
 # Benchmarks: their own targets, never run by ctest (speed lives here, not in tests).
 
 # The throughput driver of `tumbler bench` (named scenes, time split, memory per particle).
-add_library(bench_throughput src/throughput.cpp)
+add_library(bench_throughput src/throughput.cpp src/bench_options.cpp)
 target_include_directories(bench_throughput PUBLIC include)
 target_link_libraries(bench_throughput PUBLIC dem_peers PRIVATE tumbler_warnings)
 

@@ -45,9 +45,13 @@ dem_layer(analysis
 )
 target_link_libraries(dem_analysis PUBLIC dem_engine)
 
+# The case-file parser on its own, so that the fuzz driver (tests/fuzz) can be built from the
+# parsers alone, also with clang's libFuzzer; it needs only the engine's headers.
+add_library(dem_case tumbler/src/case_reader.cpp tumbler/src/case_file.cpp)
+target_include_directories(dem_case PUBLIC tumbler/include engine/include)
+target_link_libraries(dem_case PRIVATE tumbler_warnings tomlplusplus::tomlplusplus)
+
 dem_layer(tumbler
-  tumbler/src/case_reader.cpp
-  tumbler/src/case_file.cpp
   tumbler/src/filling.cpp
   tumbler/src/rough_wall.cpp
   tumbler/src/scene.cpp
@@ -56,7 +60,7 @@ dem_layer(tumbler
   tumbler/src/combine.cpp
   tumbler/src/trajectory_output.cpp
 )
-target_link_libraries(dem_tumbler PUBLIC dem_io dem_analysis PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(dem_tumbler PUBLIC dem_case dem_io dem_analysis PRIVATE tomlplusplus::tomlplusplus)
 
 dem_layer(peers
   peers/src/lammps_data.cpp

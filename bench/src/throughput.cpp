@@ -166,13 +166,7 @@ void thread_study(Simulation& sim, const BenchOptions& o, std::size_t nfree, std
 }  // namespace
 
 BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
-  if (o.steps == 0) throw std::invalid_argument("--steps must be > 0");
-  if (!(o.settle >= 0.0)) throw std::invalid_argument("--settle must be >= 0");
-  if (o.repeat < 1) throw std::invalid_argument("--repeat must be >= 1");
-  if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
-  if (!o.bed_in.empty() && o.scene != "loose") throw std::invalid_argument("--bed needs --scene loose");
-  if (!(o.collision_time >= 0.0)) throw std::invalid_argument("--collision-time must be >= 0");
-  if (!(o.dt_ratio == 0.0 || o.dt_ratio >= 5.0)) throw std::invalid_argument("--dt-ratio must be >= 5");
+  check_bench_options(o);
   BenchResult r;
   r.options = o;
   const auto t_setup = Clock::now();

@@ -15,7 +15,22 @@
 namespace reduced {
 namespace {
 
+constexpr double kMinRowSpacing = 1e-9;  // m
+constexpr double kMaxPassPeriod = 1e6;   // s
+constexpr size_t kMaxCsvBytes = 8u << 20;
+
 std::string where(const DriftTable& t) { return t.origin.empty() ? "drift table" : t.origin; }
+
+// The file, and for a CSV table the line of row i: "run_drift.csv:7".
+std::string where(const DriftTable& t, size_t i) {
+  std::string s = where(t);
+  if (i < t.lines.size()) s.append(":").append(std::to_string(t.lines[i]));  // (not ":" + …: GCC 12 -Wrestrict)
+  return s;
+}
+
+std::string cell(const DriftTable& t, const char* name, size_t i, double v) {
+  return where(t, i) + ": column " + name + " row " + std::to_string(i + 1) + " = " + format_value(v);
+}
 
 void require_column_size(const DriftTable& t, const std::vector<double>& col, const char* name) {
   if (col.size() != t.x_m.size())
@@ -28,15 +43,37 @@ void require_each(const DriftTable& t, const std::vector<double>& col, const cha
                   bool (*ok)(double), const char* range) {
   for (size_t i = 0; i < col.size(); ++i)
     if (!ok(col[i]))
-      throw std::invalid_argument(where(t) + ": column " + name + " row " + std::to_string(i + 1) +
-                                  " = " + format_value(col[i]) + " is out of range: must be " +
-                                  range);
+      throw std::invalid_argument(cell(t, name, i, col[i]) + " is out of range: must be " + range);
+}
+
+// |v| <= limit for every row (limit from the tumbler's size, so a message says where it comes from).
+void require_within(const DriftTable& t, const std::vector<double>& col, const char* name, double limit,
+                    const std::string& limit_text, const std::string& unit, const std::string& why) {
+  for (size_t i = 0; i < col.size(); ++i)
+    if (!(std::fabs(col[i]) <= limit))
+      throw std::invalid_argument(cell(t, name, i, col[i]) + " " + unit + " is out of range: " + limit_text + " = " +
+                                  format_value(limit) + " " + unit + " " + why);
 }
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\"");
   const auto e = s.find_last_not_of(" \t\r\"");
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+// A field as shown in a message: control bytes (a NUL, an escape) as \xNN, so they are seen.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (const unsigned char ch : s) {
+    if (ch >= 0x20 && ch != 0x7f) {
+      out += static_cast<char>(ch);
+      continue;
+    }
+    char b[8];
+    std::snprintf(b, sizeof b, "\\x%02x", ch);
+    out += b;
+  }
+  return out;
 }
 
 std::vector<std::string> split_csv(const std::string& line) {
@@ -84,27 +121,47 @@ void validate(const DriftTable& t) {
   if (!t.n_large.empty()) require_column_size(t, t.n_large, "n_large");
   auto finite = [](double v) { return std::isfinite(v); };
   auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  auto period = [](double v) { return v > 0.0 && v <= kMaxPassPeriod; };
   require_each(t, t.x_m, "x_m", +finite, "finite");
+  // Rows closer than a nanometre would make the splines' slopes overflow (no table has them).
   for (size_t i = 1; i < t.x_m.size(); ++i)
-    if (!(t.x_m[i] > t.x_m[i - 1]))
-      throw std::invalid_argument(where(t) + ": column x_m row " + std::to_string(i + 1) + " = " +
-                                  format_value(t.x_m[i]) +
-                                  " is out of range: x_m must increase strictly (previous row " +
-                                  format_value(t.x_m[i - 1]) + ")");
+    if (!(t.x_m[i] - t.x_m[i - 1] >= kMinRowSpacing))
+      throw std::invalid_argument(cell(t, "x_m", i, t.x_m[i]) +
+                                  " is out of range: x_m must increase from row to row, by at least 1e-09 m "
+                                  "(previous row " + format_value(t.x_m[i - 1]) + ")");
+  // A half table is mirrored about x = 0: its first row is 0 itself, or its mirror image is a row away.
+  if (t.x_m.front() > 0.0 && t.x_m.front() < 0.5 * kMinRowSpacing)
+    throw std::invalid_argument(cell(t, "x_m", 0, t.x_m.front()) +
+                                " is out of range: a table with x_m >= 0 (one half, mirrored) must start at 0 "
+                                "or at least 5e-10 m from it");
   require_each(t, t.mean_dx_small_m, "mean_dx_small_m", +finite, "finite");
   require_each(t, t.mean_dx_large_m, "mean_dx_large_m", +finite, "finite");
   require_each(t, t.var_dx_small_m2, "var_dx_small_m2", +non_negative, "finite and >= 0");
   require_each(t, t.var_dx_large_m2, "var_dx_large_m2", +non_negative, "finite and >= 0");
-  require_each(t, t.pass_period_small_s, "pass_period_small_s", +positive, "finite and > 0");
-  require_each(t, t.pass_period_large_s, "pass_period_large_s", +positive, "finite and > 0");
-  require_each(t, t.n_small, "n_small", +non_negative, "finite and >= 0");
-  require_each(t, t.n_large, "n_large", +non_negative, "finite and >= 0");
+  // A pass longer than the longest run (run.duration_s <= 1e6 s) cannot have been measured.
+  require_each(t, t.pass_period_small_s, "pass_period_small_s", +period, "in (0, 1e+06] s");
+  require_each(t, t.pass_period_large_s, "pass_period_large_s", +period, "in (0, 1e+06] s");
+  // Counts of passes: whole numbers, and below 2^53, where doubles still count exactly.
+  auto count = [](double v) { return v >= 0.0 && v <= 9007199254740992.0 && v == std::floor(v); };
+  require_each(t, t.n_small, "n_small", +count, "a whole number in [0, 2^53]");
+  require_each(t, t.n_large, "n_large", +count, "a whole number in [0, 2^53]");
 }
 
 DriftTable read_drift_csv(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open drift table " + path);
+  // Reading stops after kMaxCsvBytes: /dev/zero or an endless pipe is refused, not read into memory.
+  std::string text(kMaxCsvBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw std::runtime_error("error while reading drift table " + path);
+  if (static_cast<size_t>(in.gcount()) > kMaxCsvBytes)
+    throw std::invalid_argument(path + ": longer than 8 MiB: not a drift table (a DEM run's has tens of rows)");
+  text.resize(static_cast<size_t>(in.gcount()));
+  return parse_drift_csv(text, path);
+}
+
+DriftTable parse_drift_csv(const std::string& csv_text, const std::string& path) {
+  std::istringstream in(csv_text);
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument(path + ": empty file, no header line");
   const auto header = split_csv(line);
@@ -130,26 +187,33 @@ DriftTable read_drift_csv(const std::string& path) {
                                   "pass_period_large_s, n_small, n_large)");
   }
   std::map<std::string, std::vector<double>> cols;
-  int row = 1;
+  std::vector<int> lines;
+  int row = 1, data_rows = 0;
   while (std::getline(in, line)) {
     ++row;
     if (trim(line).empty() || trim(line)[0] == '#') continue;
     const auto cells = split_csv(line);
     if (cells.size() != header.size())
-      throw std::invalid_argument(path + ": line " + std::to_string(row) + " has " +
-                                  std::to_string(cells.size()) + " fields, the header has " +
+      throw std::invalid_argument(path + ":" + std::to_string(row) + ": row " + std::to_string(data_rows + 1) +
+                                  " has " + std::to_string(cells.size()) + " fields, the header has " +
                                   std::to_string(header.size()));
     for (size_t i = 0; i < cells.size(); ++i) {
-      char* end = nullptr;
-      const double v = std::strtod(cells[i].c_str(), &end);
-      if (cells[i].empty() || *end != '\0')
-        throw std::invalid_argument(path + ": line " + std::to_string(row) + " column " +
-                                    header[i] + " = '" + cells[i] + "' is not a number");
+      const std::string at = path + ":" + std::to_string(row) + ": column " + header[i] + " row " +
+                             std::to_string(data_rows + 1) + " = '" + printable(cells[i]) + "'";
+      if (!plain_decimal(cells[i]))
+        throw std::invalid_argument(at + " is not a plain decimal number (digits with an optional '.' and "
+                                         "exponent, such as -1.5e-05; no hexadecimal, inf, nan or blank)");
+      const double v = std::strtod(cells[i].c_str(), nullptr);
+      if (!std::isfinite(v))
+        throw std::invalid_argument(at + " is out of range: beyond the largest double (about 1.8e308)");
       cols[header[i]].push_back(v);
     }
+    lines.push_back(row);
+    ++data_rows;
   }
   DriftTable t;
   t.origin = path;
+  t.lines = std::move(lines);
   t.x_m = cols["x_m"];
   t.mean_dx_small_m = cols["mean_dx_small_m"];
   t.mean_dx_large_m = cols["mean_dx_large_m"];
@@ -198,12 +262,16 @@ void write_drift_csv(const DriftTable& t, const std::string& path) {
 }
 
 void check_fits(const DriftTable& t, const Bed& bed) {
-  for (size_t i = 0; i < t.x_m.size(); ++i)
-    if (std::fabs(t.x_m[i]) > bed.radius)
-      throw std::invalid_argument(where(t) + ": column x_m row " + std::to_string(i + 1) + " = " +
-                                  format_value(t.x_m[i]) + " m is out of range: |x_m| must be <= " +
-                                  "the radius " + format_value(bed.radius) +
-                                  " m (x_m is in metres)");
+  const double r = bed.radius, d = 2.0 * r;
+  require_within(t, t.x_m, "x_m", r, "|x_m| must be <= the radius", "m", "(x_m is in metres)");
+  const std::string drift = "(one pass cannot carry a particle further than the tumbler's diameter)";
+  require_within(t, t.mean_dx_small_m, "mean_dx_small_m", d, "|mean_dx_small_m| must be <= the diameter 2R", "m", drift);
+  require_within(t, t.mean_dx_large_m, "mean_dx_large_m", d, "|mean_dx_large_m| must be <= the diameter 2R", "m", drift);
+  const std::string spread = "(an rms spread per pass beyond the tumbler's diameter)";
+  require_within(t, t.var_dx_small_m2, "var_dx_small_m2", d * d, "var_dx_small_m2 must be in [0, (2R)^2]", "m^2",
+                 spread);
+  require_within(t, t.var_dx_large_m2, "var_dx_large_m2", d * d, "var_dx_large_m2 must be in [0, (2R)^2]", "m^2",
+                 spread);
 }
 
 DriftSource interpolated_passes(const DriftTable& table) {

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace reduced {
 
@@ -38,6 +39,31 @@ inline void require_open_unit(const std::string& key, double value) {
 inline void require_finite(const std::string& key, double value) {
   if (!std::isfinite(value))
     throw std::invalid_argument(key + " = " + format_value(value) + " must be finite");
+}
+
+// A plain decimal number as a person or printf("%g") writes it: an optional sign, digits with at
+// most one '.', an optional exponent (1e-05). strtod also takes hexadecimal (0x1p3), inf, nan and
+// leading blanks; a table of measured drift has none of those, so they are refused before strtod.
+inline bool plain_decimal(std::string_view s) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    return i - from;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == s.size();
 }
 
 }  // namespace reduced

@@ -10,3 +10,17 @@ set_tests_properties(compare_lammps_bad_every PROPERTIES PASS_REGULAR_EXPRESSION
 tumbler_cli_test(compare_lammps_missing_dump ARGS compare-lammps --lammps-dump /nonexistent/physics.dump LABEL fast TIMEOUT 30)
 set_tests_properties(compare_lammps_missing_dump PROPERTIES PASS_REGULAR_EXPRESSION "cannot open the dump '/nonexistent/physics.dump'")
 tumbler_gtest(bench_bed_test SOURCES bench_bed_test.cpp LIBS dem bench_throughput LABEL fast TIMEOUT 120)
+tumbler_gtest(bench_options_test SOURCES bench_options_test.cpp LIBS bench_throughput LABEL fast TIMEOUT 30)
+# `tumbler bench` refuses bad options before building any scene (nothing is measured here).
+foreach(bad "steps;-5;--steps = -5: must be in \\[1, 1000000000\\]"
+            "steps;0;--steps = 0: must be in \\[1, 1000000000\\]"
+            "threads;0;--threads = 0: must be in \\[1, 256\\]"
+            "scene;paper-rough;--scene = 'paper-rough': must be one of scaled-smooth"
+            "warmup;-3;--warmup = -3: must be >= 0"
+            "dt-ratio;2;--dt-ratio = 2: must be 0 \\(the default\\) or in \\[5, 10000\\]")
+  list(GET bad 0 option)
+  list(GET bad 1 value)
+  list(GET bad 2 message)
+  tumbler_cli_test(bench_refuses_${option}_${value} ARGS bench --${option} ${value} LABEL fast TIMEOUT 30)
+  set_tests_properties(bench_refuses_${option}_${value} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
+endforeach()

@@ -221,3 +221,21 @@ TEST(CaseOverrides, ABadSetIsRefusedNamingItAsAKeyOfTheFileWouldBe) {
   EXPECT_NE(error_with({"tumbler.fill.x=1"}).find("'fill' is a value, not a section"), std::string::npos);
   EXPECT_NE(error_with({"run.seed=two"}).find("run.seed"), std::string::npos);
 }
+
+// /dev/zero, an endless pipe or a large file given as the case: refused after 1 MiB, not read
+// into memory (a case file is a few kB).
+TEST(CaseFile, StopsReadingAFileLongerThanACaseFile) {
+  try {
+    dem::load_case("/dev/zero");
+    ADD_FAILURE() << "accepted /dev/zero";
+  } catch (const dem::CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: longer than 1 MiB: not a case file"), std::string::npos) << e.what();
+  }
+  io_test::TempDir dir;
+  // A valid case padded with comments to just under the limit is still read; one byte more is not.
+  std::string text = kValidCase;
+  text += "#" + std::string((1u << 20) - text.size() - 2, 'x') + "\n";
+  ASSERT_EQ(text.size(), 1u << 20);
+  EXPECT_NO_THROW(dem::load_case(dir.write("long.toml", text)));
+  EXPECT_THROW(dem::load_case(dir.write("longer.toml", text + "\n")), dem::CaseError);
+}

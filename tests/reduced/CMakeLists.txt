@@ -1,6 +1,6 @@
 # Reduced model: unit and property tests (fast), verification cases and their fault twins (verify).
 tumbler_gtest(reduced_geometry_test SOURCES geometry_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
-tumbler_gtest(reduced_drift_table_test SOURCES drift_table_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
+tumbler_gtest(reduced_drift_table_test SOURCES drift_table_test.cpp LIBS reduced h5 LABEL fast TIMEOUT 120)
 tumbler_gtest(reduced_scheme_test SOURCES scheme_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
 tumbler_gtest(reduced_steady_state_test SOURCES steady_state_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
 tumbler_gtest(reduced_transient_property_test SOURCES transient_property_test.cpp LIBS reduced
@@ -39,6 +39,14 @@ if(TARGET tumbler)
     predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/bad_negative_variance.csv)
   reduced_refuses(reduced_predict_table_in_mm "x_m row 2 = 20 m is out of range"
     predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/bad_millimetres.csv)
+  # strtod would read 0x1p-17 (hexadecimal) as 7.6e-06: refused, naming line, column and row.
+  reduced_refuses(reduced_predict_table_hexadecimal
+    "bad_hexadecimal.csv:3: column var_dx_small_m2 row 2 = '0x1p-17' is not a plain decimal number"
+    predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/bad_hexadecimal.csv)
+  # A mean drift of 0.2 m per pass in a tumbler 0.14 m across.
+  reduced_refuses(reduced_predict_drift_beyond_diameter
+    "column mean_dx_small_m row 3 = 0.2 m is out of range: .mean_dx_small_m. must be <= the diameter 2R = 0.14 m"
+    predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/bad_drift_beyond_diameter.csv --radius 0.07)
   reduced_refuses(reduced_verify_unknown_fault "inject-fault = 'no-such-fault' is unknown"
     verify reduced --inject-fault no-such-fault)
 endif()

@@ -74,6 +74,10 @@ struct BenchResult {
   double setup_seconds = 0;
 };
 
+inline constexpr long long kMaxBenchSteps = 1000000000;  // --steps, --warmup, --resort, --analysis-every
+// Throws std::invalid_argument naming the first option out of range, its value and the range
+// (bench/src/bench_options.cpp). run_bench calls it first.
+void check_bench_options(const BenchOptions& o);
 BenchResult run_bench(const BenchOptions& o, std::ostream& log);
 void print_bench(std::ostream& out, const BenchResult& r);
 void print_bench_json(std::ostream& out, const BenchResult& r);

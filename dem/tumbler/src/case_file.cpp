@@ -266,13 +266,26 @@ Case parse_case_table(toml::table root, const std::string& source_name, GivenOnC
   return c;
 }
 
-Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+namespace {
+// A case file is a few kB; reading stops after 1 MiB, so that /dev/zero, a pipe that never ends
+// or a bed file given by mistake is refused instead of filling the memory.
+constexpr std::size_t kMaxCaseBytes = 1 << 20;
+
+std::string read_case_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CaseError(path + ": cannot open the case file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text(kMaxCaseBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw CaseError(path + ": error while reading the case file");
-  toml::table root = parse_toml(text.str(), path);
+  if (static_cast<std::size_t>(in.gcount()) > kMaxCaseBytes)
+    throw CaseError(path + ": longer than 1 MiB: not a case file (they are a few kB of TOML)");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return text;
+}
+}  // namespace
+
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  toml::table root = parse_toml(read_case_text(path), path);
   // The nodes stay where they are when the table is moved into parse_case_table.
   std::map<std::string, const toml::node*> by_key;
   for (const std::string& o : overrides) by_key[o.substr(0, o.find('='))] = apply_override(root, o);
@@ -341,6 +354,40 @@ std::string to_toml(const Case& c) {
     << "energy_budget = " << (c.energy_budget ? "true" : "false") << "\n"
     << "upstream_trajectories = " << (c.upstream_trajectories ? "true" : "false") << "\n";
   return o.str();
+}
+
+namespace {
+// dotted key -> value text of every key of to_toml(c), in the order written.
+std::vector<std::pair<std::string, std::string>> flat_keys(const Case& c) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::string section;
+  std::istringstream in(to_toml(c));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    const auto eq = line.find(" = ");
+    if (eq != std::string::npos) out.emplace_back(section + "." + line.substr(0, eq), line.substr(eq + 3));
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<CaseDifference> case_differences(const Case& a, const Case& b) {
+  const auto ka = flat_keys(a), kb = flat_keys(b);
+  std::vector<CaseDifference> out;
+  auto value_in = [](const auto& keys, const std::string& key) -> std::string {
+    for (const auto& [k, v] : keys)
+      if (k == key) return v;
+    return "(absent)";
+  };
+  for (const auto& [k, v] : ka)
+    if (const std::string w = value_in(kb, k); w != v) out.push_back({k, v, w});
+  for (const auto& [k, w] : kb)
+    if (value_in(ka, k) == "(absent)") out.push_back({k, "(absent)", w});
+  return out;
 }
 
 bool same_case(const Case& a, const Case& b) {

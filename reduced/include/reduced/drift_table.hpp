@@ -19,6 +19,7 @@ struct DriftTable {
   std::vector<double> pass_period_small_s, pass_period_large_s;  // both = pass_period_s if absent
   std::vector<double> n_small, n_large;                          // empty when absent
   std::string origin;                                            // file name, for messages
+  std::vector<int> lines;  // CSV: the file line of each row, for messages (empty otherwise)
 };
 
 // Column names shared by the CSV header and the HDF5 datasets.
@@ -31,11 +32,16 @@ inline constexpr const char* kRequiredColumns[] = {"x_m",
 inline constexpr const char* kOptionalColumns[] = {"pass_period_small_s", "pass_period_large_s",
                                                    "n_small", "n_large"};
 
-// Checks sizes (>= 2 rows), strictly increasing x, variances >= 0, periods > 0, counts >= 0;
-// errors name the column, the row and the allowed range.
+// Checks sizes (>= 2 rows), x increasing by >= 1 nm per row (a half table starting at 0 or
+// >= 0.5 nm), variances >= 0, periods in (0, 1e6] s, counts whole and >= 0; errors name the
+// file (and line, for CSV), the column, the row and the allowed range.
 void validate(const DriftTable& table);
 
+// CSV fields must be plain decimal numbers (digits, an optional '.', an optional exponent):
+// hexadecimal, inf, nan and anything else strtod would take are refused, naming line and column.
 DriftTable read_drift_csv(const std::string& path);
+// The same from the text of a CSV table; `origin` names it in messages.
+DriftTable parse_drift_csv(const std::string& csv_text, const std::string& origin);
 // HDF5: 1-D double datasets in one group, /drift by default; the DEM's run file also holds the
 // drift windows /drift_early and /drift_late (docs/tumbler-scene.md). `group` is one plain name.
 DriftTable read_drift_hdf5(const std::string& path, const std::string& group = "drift");
@@ -46,7 +52,9 @@ void write_drift_csv(const DriftTable& table, const std::string& path);
 void write_drift_hdf5(const DriftTable& table, const std::string& path,
                       const std::string& group = "drift");
 
-// Refuses a table whose entry positions leave the sphere (|x_m| > R: millimetres by mistake?).
+// Refuses what this tumbler cannot produce: entry positions outside the sphere (|x_m| > R:
+// millimetres by mistake?), a per-pass mean drift beyond its diameter (|mean_dx| > 2R) or a
+// spread beyond it (var_dx > (2R)²). Both readers' tables go through it (`tumbler predict`).
 void check_fits(const DriftTable& table, const Bed& bed);
 
 // Interpolated pass statistics: GSL Steffen splines (monotone between nodes, so a variance never

@@ -78,5 +78,12 @@ std::string to_toml(const Case& c);
 // True when a and b agree in every field a case file carries (d_w only for rough walls; the
 // verification-only contact faults are not part of a case). Used to check a resumed run's case.
 bool same_case(const Case& a, const Case& b);
+// The keys in which a and b differ, as dotted case-file keys with both values as to_toml writes
+// them ("tumbler.fill", "0.3", "0.35"); a key only one of them has (wall_particle_d_mm of a
+// rough wall) has "(absent)" for the other. In to_toml's order.
+struct CaseDifference {
+  std::string key, a, b;
+};
+std::vector<CaseDifference> case_differences(const Case& a, const Case& b);
 
 }  // namespace dem

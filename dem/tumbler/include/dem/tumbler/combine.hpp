@@ -13,8 +13,9 @@ struct CombinedRuns {
   double i_inf_mean = 0, i_inf_error = 0;                // standard error across seeds (NaN for one run)
 };
 
-// Reads completed run files; refuses an incomplete run, or runs of different cases (anything but
-// the seed and the thread count differs).
+// Reads completed run files; refuses an incomplete run, the same file given twice (also under
+// another path), runs of different cases (a key other than run.seed, case.name and those that change
+// no physics differs: the message names it) and two runs of the same seed.
 CombinedRuns combine_runs(const std::vector<std::string>& files);
 
 }  // namespace dem
