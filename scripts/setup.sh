@@ -9,10 +9,16 @@ packages=(
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libpng-dev gnuplot-nox xz-utils
   python3-h5py python3-numpy python3-matplotlib  # python/tumbler_io.py, for /usr/bin/python3
-  clang-14 libclang-rt-14-dev libomp-14-dev      # libFuzzer: the fuzz preset (tests/fuzz/README.md)
 )
-# The peer codes are only needed for the side-by-side benchmarks: `setup.sh --peers`.
-if [[ "${1:-}" == "--peers" ]]; then packages+=(lammps openmpi-bin); fi
+# Optional: the peer codes for the side-by-side benchmarks (`--peers`); clang and libFuzzer for
+# the fuzz preset (`--fuzz`, tests/fuzz/README.md).
+for arg in "$@"; do
+  case $arg in
+    --peers) packages+=(lammps openmpi-bin) ;;
+    --fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
+    *) echo "setup: unknown option $arg (known: --peers, --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

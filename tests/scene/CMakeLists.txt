@@ -23,6 +23,10 @@ foreach(stop 0.25 0.0001)
             ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml ${stop})
   set_tests_properties(scene_stop_after_${stop}_and_resume PROPERTIES LABELS verify TIMEOUT 900)
 endforeach()
+add_test(NAME scene_output_guards
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_guards.sh $<TARGET_FILE:tumbler>
+          ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml)
+set_tests_properties(scene_output_guards PROPERTIES LABELS verify TIMEOUT 600)
 tumbler_gtest(scene_checkpoint_integrity_test SOURCES checkpoint_integrity_test.cpp LIBS dem LABEL fast TIMEOUT 300)
 tumbler_gtest(scene_combine_test SOURCES combine_test.cpp LIBS dem LABEL fast TIMEOUT 60)
 if(NOT TUMBLER_FAST_TIER_ONLY)

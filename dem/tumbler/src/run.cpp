@@ -121,6 +121,13 @@ std::string fmt_time(double s) {
   return b;
 }
 
+// Nothing is allocated or written for a case this machine cannot hold.
+RunCost checked_cost(const Case& c) {
+  const RunCost cost = estimate_cost(c);
+  check_fits_memory(cost, available_memory_bytes());
+  return cost;
+}
+
 // One run of a case, in stages: start (fill or read the bed) or resume, settle, rotate, and
 // finish (summary and outputs); a run stopped by --stop-after saves its state instead of finishing.
 class CaseRun {
@@ -160,6 +167,7 @@ class CaseRun {
   const Clock::time_point run_start_ = Clock::now();  // --stop-after counts from here, the settle included
   const bool tty_ = isatty(fileno(stderr)) != 0;      // progress rewritten in place, or one line each
   const Case c_;
+  const RunCost cost_;  // worked out, and checked against the memory, before anything is allocated
   const std::string ckpt_, settle_ckpt_;
   CheckpointIdentity id_;  // the checkpoints this run writes and accepts
   // The rotation's checkpoints: rotation time of the last one this process wrote (< 0: none),
@@ -184,7 +192,7 @@ class CaseRun {
 };
 
 CaseRun::CaseRun(const RunOptions& o, std::ostream& log)
-    : o_(o), log_(log), c_(load_case(o.case_path, o.overrides)), ckpt_(o.output + ".ckpt"), settle_ckpt_(o.output + ".settle.ckpt"),
+    : o_(o), log_(log), c_(load_case(o.case_path, o.overrides)), cost_(checked_cost(c_)), ckpt_(o.output + ".ckpt"), settle_ckpt_(o.output + ".settle.ckpt"),
       // Per-pass drift over the whole rotation, in 20 bins of entry x (docs/tumbler-scene.md).
       tracker_(0, -c_.radius, c_.radius, 20, PassCriterion::for_tumbler(c_.omega(), c_.radius)),
       // Averaged trajectories (paper Figs. 9, 10), observed with the tracker every k_drift steps.
@@ -197,10 +205,7 @@ CaseRun::CaseRun(const RunOptions& o, std::ostream& log)
 }
 
 RunSummary CaseRun::run() {
-  // Cost first: nothing is allocated or written for a case this machine cannot hold.
-  const RunCost cost = estimate_cost(c_);
-  check_fits_memory(cost, available_memory_bytes());
-  log_ << cost.describe() << "\n";
+  log_ << cost_.describe() << "\n";
   lock_.emplace(o_.output);
   // A run killed while settling has only the settling checkpoint: --resume continues the settle.
   const bool resume_settle = o_.resume && !fs::exists(ckpt_) && fs::exists(settle_ckpt_);
