@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "dem/tumbler/combine.hpp"
+#include "dem/io/outputs.hpp"
 #include "dem/io/pictures.hpp"
 
 namespace app {
@@ -16,12 +17,15 @@ void add_combine_command(CLI::App& root) {
   struct Options {
     std::vector<std::string> runs;
     std::string plot;
+    bool force = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = root.add_subcommand("combine", "Combine runs of one case over several seeds");
   cmd->add_option("runs", o->runs, "completed run files (.h5)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--plot", o->plot, "write the mean I(t) with its standard-error band to this PNG");
+  cmd->add_flag("--force", o->force, "replace an existing --plot");
   cmd->callback([o] {
+    if (!o->plot.empty()) dem::claim_output({o->plot, dem::OutputKind::png}, o->force, o->runs);
     const auto c = dem::combine_runs(o->runs);
     std::printf("%zu runs; I_inf per seed:", c.runs);
     for (double x : c.i_inf) std::printf(" %+.4f", x);

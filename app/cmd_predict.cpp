@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "dem/io/outputs.hpp"
 #include "dem/io/provenance.hpp"
 #include "pipeline/run_inputs.hpp"
 #include "reduced/closure.hpp"
@@ -183,7 +184,7 @@ void add_predict_command(CLI::App& root) {
     bool json = false;
     std::string output, plots;
     int uncertainty = 0;
-    bool override_file = false;
+    bool override_file = false, force = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = root.add_subcommand("predict",
@@ -197,11 +198,17 @@ void add_predict_command(CLI::App& root) {
                   "also resample the drift table N times within its sampling error (its pass counts) "
                   "and report the spread of I_inf, t_half and the pattern")
       ->check(CLI::Range(2, 10000))->needs("--drift");
+  cmd->add_flag("--force", o->force, "replace an existing --output or --plots this command wrote");
   cmd->add_flag("--override", o->override_file,
                 "with --drift RUN.h5: let --radius, --fill or --large-fraction differ from the run file's values");
   cmd->callback([o, cmd] {
     resolve_from_run_file(cmd, o->model, o->override_file);
     const auto& m = o->model;
+    // Before any work: what would be replaced (docs/reliability.md).
+    if (!o->output.empty()) dem::claim_output({o->output, dem::OutputKind::hdf5}, o->force, {m.drift});
+    if (!o->plots.empty())
+      for (const char* suffix : {"_profiles.png", "_index.png"})
+        dem::claim_output({o->plots + suffix, dem::OutputKind::png}, o->force, {m.drift});
     const reduced::Bed bed = reduced::make_bed(m.radius, m.fill);
     const std::optional<reduced::DriftTable> table = drift_table_for(m, bed);
     const reduced::Transport t = table ? reduced::transport_from_passes(reduced::interpolated_passes(*table))
@@ -239,6 +246,7 @@ void add_phase_command(CLI::App& root) {
     Axis x{"curvature", {0.0, 0.2}, 21}, y{"surface-drift", {0.0, 0.1}, 21};
     std::string output = "phase.png", csv;
     int threads = 2;
+    bool force = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = root.add_subcommand("phase", "Reduced model: phase diagram of pattern and I_inf "
@@ -255,7 +263,11 @@ void add_phase_command(CLI::App& root) {
   cmd->add_option("--output", o->output, "PNG picture")->capture_default_str();
   cmd->add_option("--csv", o->csv, "also write the grid as CSV");
   cmd->add_option("--threads", o->threads, "worker threads")->check(CLI::Range(1, 64));
+  cmd->add_flag("--force", o->force, "replace an existing --output or --csv this command wrote");
   cmd->callback([o] {
+    const std::string csv_header = o->x.name + "," + o->y.name + ",I_inf,pattern";
+    dem::claim_output({o->output, dem::OutputKind::png}, o->force);
+    if (!o->csv.empty()) dem::claim_output({o->csv, dem::OutputKind::text, csv_header}, o->force);
     auto setter = [](const std::string& name) -> void (*)(ModelOptions&, double) {
       if (name == "curvature") return [](ModelOptions& m, double v) { m.closure.curvature = v; };
       if (name == "surface-drift") return [](ModelOptions& m, double v) { m.closure.surface_drift = v; };
@@ -284,7 +296,7 @@ void add_phase_command(CLI::App& root) {
       points[static_cast<size_t>(k)] = {xv, yv, p.index_final, reduced::to_string(p.pattern)};
     });
     std::ostringstream csv;
-    csv << o->x.name << "," << o->y.name << ",I_inf,pattern\n";
+    csv << csv_header << "\n";
     csv.precision(10);
     int counts[4] = {0, 0, 0, 0};
     for (const auto& q : points) {
