@@ -39,4 +39,28 @@ expect_refused("a bed from a 2 cm tumbler in a 1.7 cm one"
   "--bed .*bed.txt: particle [0-9]+ reaches .* outside tumbler.radius_m = 0.017"
   ${WORKDIR}/small ${WORKDIR}/small.toml --out ${WORKDIR}/small/c.h5 --bed ${WORKDIR}/bed.txt)
 message(STATUS "${fill_a} from the run and from its saved bed; refused: ${refusal}")
+
+# A damaged bed: a non-finite value, and two particles put on top of each other, are refused
+# naming the line (the saved bed's first particle is on line 2, after its header).
+file(STRINGS ${WORKDIR}/bed.txt bed_lines)
+list(GET bed_lines 1 first)
+list(GET bed_lines 2 second)
+string(REGEX REPLACE "^([0-9]+ [^ ]+) [^ ]+" "\\1 1e999" nonfinite "${first}")
+string(REGEX MATCH "^[0-9]+ [^ ]+ ([^ ]+ [^ ]+ [^ ]+)" _ "${first}")
+set(first_position "${CMAKE_MATCH_1}")
+string(REGEX REPLACE "^([0-9]+ [^ ]+) [^ ]+ [^ ]+ [^ ]+" "\\1 ${first_position}" on_top "${second}")
+list(REMOVE_AT bed_lines 1)
+list(INSERT bed_lines 1 "${nonfinite}")
+string(REPLACE ";" "\n" text "${bed_lines}")
+file(WRITE ${WORKDIR}/nonfinite-bed.txt "${text}\n")
+file(MAKE_DIRECTORY ${WORKDIR}/nonfinite ${WORKDIR}/overlap)
+expect_refused("a bed with a value that is not finite" "nonfinite-bed.txt:2: x = '1e999' is not a finite number"
+  ${WORKDIR}/nonfinite ${WORKDIR}/reseeded.toml --out ${WORKDIR}/nonfinite/c.h5 --bed ${WORKDIR}/nonfinite-bed.txt)
+file(STRINGS ${WORKDIR}/bed.txt bed_lines)
+list(REMOVE_AT bed_lines 2)
+list(INSERT bed_lines 2 "${on_top}")
+string(REPLACE ";" "\n" text "${bed_lines}")
+file(WRITE ${WORKDIR}/overlapping-bed.txt "${text}\n")
+expect_refused("a bed with two particles on top of each other" "overlapping-bed.txt:2 and line 3: particles 0 and 1 overlap"
+  ${WORKDIR}/overlap ${WORKDIR}/reseeded.toml --out ${WORKDIR}/overlap/c.h5 --bed ${WORKDIR}/overlapping-bed.txt)
 file(REMOVE_RECURSE ${WORKDIR})

@@ -1,5 +1,5 @@
 # End to end: `tumbler run` on a broken case exits non-zero with the key, value and range in its
-# message and leaves nothing in the output directory: 22 distinct mistakes (unknown, misspelt and
+# message and leaves nothing in the output directory: 24 distinct mistakes (unknown, misspelt and
 # missing keys, wrong types, values out of range, keys that contradict each other, a rough wall
 # whose holes a particle could pass, a syntax error). Each mistake is made by editing a copy of
 # the shipped CI case. (No brackets in the patterns: they would break CMake list splitting.) Script mode: cmake -DTUMBLER=... -DCASE=... -DWORKDIR=... -P this file.
@@ -25,6 +25,8 @@ set(mistakes
   "threads = 1|threads = 2.5|run.threads = 2.5.*integer"
   "seed = 1|seed = -1|run.seed = -1"
   "series_interval_s = 0.01|series_interval_s = 1e-7|output.series_interval_s = 1e-07.*time step"
+  "duration_s = |duration_s = 1e-9 #|run.duration_s = 1e-09: must be at least the time step"
+  "fill = 0.3|fill = 1e-6|gives 0 small and 0 large particles .tumbler.fill = 1e-06"
   "pictures = true|pictures = \"yes\"|output.pictures = \"yes\".*true or false"
   "packing_fraction = 0.6|packing_fraction = 0.6\ntrim_to_fill = 1|particles.trim_to_fill = 1.*true or false"
   "name = \"ci-smooth\"|name = \"my scene\"|case.name = \"my scene\"")

@@ -105,6 +105,10 @@ void check_cross_keys(const Case& c, const toml::table& root, Diagnostics& diag)
       {"series_interval_s", c.series_interval},
       {"profile_interval_s", c.profile_interval},
       {"snapshot_interval_s", c.snapshot_interval}};
+  if (c.duration < dt)
+    diag.add(root.at_path("run.duration_s").node(),
+             "run.duration_s = " + number_text(c.duration) + ": must be at least the time step dt = "
+             "contact.collision_time_s / contact.dt_ratio = " + short_text(dt) + " s");
   for (const auto& [key, value] : intervals)
     if (value < dt)
       diag.add(root.at_path(std::string("output.") + key).node(),

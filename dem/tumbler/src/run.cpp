@@ -123,6 +123,7 @@ std::string fmt_time(double s) {
 
 // Nothing is allocated or written for a case this machine cannot hold.
 RunCost checked_cost(const Case& c) {
+  check_makes_a_scene(c);
   const RunCost cost = estimate_cost(c);
   check_fits_memory(cost, available_memory_bytes());
   return cost;
@@ -148,6 +149,7 @@ class CaseRun {
   // Their parts.
   void add_windows(PassTracker& t) const;
   void claim_outputs() const;
+  std::string key_origin(const std::string& section, const std::string& key) const;
   void check_resumed_case();
   void take_cost_settings(double checkpoint_skin);
   void save_checkpoint();
@@ -317,6 +319,23 @@ SettlePoint CaseRun::resume_settling() {
   return from;
 }
 
+// Where the user gave `section.key`: its --set, or the case file's line ("case.toml:7").
+std::string CaseRun::key_origin(const std::string& section, const std::string& key) const {
+  for (const std::string& s : o_.overrides)
+    if (s.rfind(section + "." + key + "=", 0) == 0) return "--set " + s;
+  std::ifstream f(o_.case_path);
+  std::string line, at;
+  for (int n = 1; std::getline(f, line); ++n) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    if (line[first] == '[') at = line.substr(first + 1, line.find(']') - first - 1);
+    else if (at == section && line.compare(first, key.size(), key) == 0 &&
+             line.find_first_not_of(" \t", first + key.size()) == line.find('=', first))
+      return o_.case_path + ":" + std::to_string(n) + ": " + section + "." + key;
+  }
+  return o_.case_path + ": " + section + "." + key;
+}
+
 // Before a new run writes anything: without --force nothing of an earlier run is overwritten;
 // with it, only what this program wrote is replaced (the run file and its partial, recognised by
 // their attributes, then the pictures and tables beside them); the case and the bed are never
@@ -350,7 +369,12 @@ bool CaseRun::start_new() {
     bed = read_bed_file(o_.bed_in, c_.density);
     check_bed(bed, c_, "--bed " + o_.bed_in);
   } else {
-    PouredBed poured = pour_loose_bed(c_, c_.seed, log_, [this] { return stop_due(); });
+    PouredBed poured;
+    try {
+      poured = pour_loose_bed(c_, c_.seed, log_, [this] { return stop_due(); });
+    } catch (const std::invalid_argument& e) {  // the loose start cannot place this fill
+      throw CaseError(key_origin("tumbler", "fill") + ": " + e.what());
+    }
     if (poured.stopped) {
       log_ << "stopped after " << since_start() << " s wall while pouring the loose bed (stage " << poured.stages + 1
            << "): nothing was written, and pouring is not resumable; start the run again with a longer --stop-after\n";

@@ -56,6 +56,19 @@ double available_memory_bytes() {
   return 0;
 }
 
+void check_makes_a_scene(const Case& c) {
+  const BedCounts n = bed_counts(c);
+  if (n.small > 0 && n.large > 0) return;
+  std::ostringstream o;
+  o.precision(6);
+  o << "this case gives " << n.small << " small and " << n.large << " large particles (tumbler.fill = " << c.fill
+    << " of a sphere of tumbler.radius_m = " << c.radius << ", particles.small.d_mm = " << c.small.diameter * 1e3
+    << ", particles.large.d_mm = " << c.large.diameter * 1e3 << ", volume shares " << c.small.volume_share << " / "
+    << c.large.volume_share << "): a segregation run needs particles of both species; raise tumbler.fill or "
+    << "tumbler.radius_m, or use smaller particles";
+  throw CaseError(o.str());
+}
+
 void check_fits_memory(const RunCost& cost, double available) {
   if (available <= 0 || cost.bytes() <= available) return;
   std::string drivers;

@@ -1,6 +1,8 @@
 #include "dem/tumbler/scene.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,8 +15,10 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include "dem/analysis/analysis.hpp"
+#include "dem/engine/cell_list.hpp"
 #include "dem/tumbler/filling.hpp"
 
 namespace dem {
@@ -324,26 +328,76 @@ void write_bed(std::ostream& out, const Particles& p) {
   }
 }
 
+namespace {
+// Two particles of a bed overlapping by more than this share of r_i + r_j are not a settled bed
+// (one settles to overlaps of a few per cent at most: the run's "largest overlap").
+constexpr double kBedOverlapLimit = 0.1;
+
+void check_bed_overlaps(const Particles& p, const std::vector<long>& line_of, const std::string& source) {
+  double rmax = 0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  const double w = 2.0 * rmax;
+  const auto cell = [&](double v) { return static_cast<long>(std::floor(v / w)); };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
+  for (std::size_t i = 0; i < p.size(); ++i) cells[sparse_cell_key(cell(p.x[i]), cell(p.y[i]), cell(p.z[i]))].push_back(i);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (long a = -1; a <= 1; ++a)
+      for (long b = -1; b <= 1; ++b)
+        for (long c = -1; c <= 1; ++c) {
+          const auto it = cells.find(sparse_cell_key(cell(p.x[i]) + a, cell(p.y[i]) + b, cell(p.z[i]) + c));
+          if (it == cells.end()) continue;
+          for (const std::size_t j : it->second) {
+            if (j <= i) continue;
+            const double sum = p.radius[i] + p.radius[j], d = norm(p.position(i) - p.position(j));
+            if (sum - d > kBedOverlapLimit * sum) {
+              char msg[512];
+              std::snprintf(msg, sizeof msg,
+                            "%s:%ld and line %ld: particles %zu and %zu overlap by %.3g of r_i + r_j; a settled bed "
+                            "overlaps by less than %.2g",
+                            source.c_str(), line_of[i], line_of[j], i, j, (sum - d) / sum, kBedOverlapLimit);
+              throw CaseError(msg);
+            }
+          }
+        }
+}
+}  // namespace
+
 Particles read_bed(std::istream& in, const std::string& source, double density) {
   Particles p;
+  std::vector<long> line_of;
   std::string line;
   long lineno = 0;
+  static const char* const names[] = {"species", "radius_m", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz"};
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty() || line[0] == '#') continue;
+    const std::string at = source + ":" + std::to_string(lineno) + ": ";
     std::istringstream ls(line);
-    int s;
-    double r, v[9];
-    ls >> s >> r;
-    for (double& x : v) ls >> x;
-    if (!ls || (s != kSmall && s != kLarge) || !(r > 0))
-      throw std::runtime_error(source + ":" + std::to_string(lineno) +
-                               ": expected 'species(0|1) radius x y z vx vy vz wx wy wz'");
+    std::string tok;
+    double f[11];
+    int n = 0;
+    for (; n < 11 && ls >> tok; ++n) {
+      char* end = nullptr;
+      errno = 0;
+      f[n] = std::strtod(tok.c_str(), &end);
+      if (end == tok.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(f[n]))
+        throw std::runtime_error(at + names[n] + " = '" + tok + "' is not a finite number");
+    }
+    if (n < 11 || ls >> tok)
+      throw std::runtime_error(at + "expected the 11 columns 'species(0|1) radius_m x y z vx vy vz wx wy wz', found " +
+                               std::to_string(n < 11 ? n : 12) + (n < 11 ? "" : " or more"));
+    if (f[0] != kSmall && f[0] != kLarge)
+      throw std::runtime_error(at + "species = " + std::to_string(f[0]) + ": must be 0 (small) or 1 (large)");
+    const int s = static_cast<int>(f[0]);
+    const double r = f[1], *v = f + 2;
+    if (!(r > 0)) throw std::runtime_error(at + "radius_m = " + std::to_string(r) + ": must be > 0");
     const auto i = p.add({v[0], v[1], v[2]}, r, density, s);
     p.set_velocity(i, {v[3], v[4], v[5]});
     p.set_spin(i, {v[6], v[7], v[8]});
+    line_of.push_back(lineno);
   }
   if (p.size() == 0) throw std::runtime_error(source + ": no particles");
+  check_bed_overlaps(p, line_of, source);
   return p;
 }
 

@@ -29,6 +29,9 @@ RunCost estimate_cost(const Case& c);
 // Memory this machine has for a run: MemAvailable from /proc/meminfo (0 where unknown).
 double available_memory_bytes();
 
+// Throws CaseError when the case gives no particles of a species (before anything is filled).
+void check_makes_a_scene(const Case& c);
+
 // Throws CaseError when `cost` exceeds `available` bytes (ignored when 0), naming what is needed,
 // what is there and the keys that drive the largest part.
 void check_fits_memory(const RunCost& cost, double available);
