@@ -44,7 +44,8 @@ save() {
     # its pictures (0.5 MB a run): those worth keeping go to docs/figures.
     cp -p "$out/$name".* "$copy/$name"/ 2>/dev/null || true
     cp -p "$out/$name"_*.csv "$copy/$name"/ 2>/dev/null || true
-    rm -f "$copy/$name/$name".h5.ckpt.tmp "$copy/$name/$name".h5.ckpt.prev  # the running write; the one before the last
+    # Not the checkpoint being written, the one before the last, nor a lock left by a kill -9.
+    rm -f "$copy/$name/$name".h5.ckpt.tmp "$copy/$name/$name".h5.ckpt.prev "$copy/$name/$name".h5.lock
     n=$((n + 1))
   done
   [[ -n $pids ]] && kill -CONT $pids

@@ -185,7 +185,9 @@ TEST(DriftTable, RefusesNumbersThatAreNotPlainDecimal) {
     SCOPED_TRACE(bad);
     std::string text = good;
     text.replace(text.rfind("3e-4"), 4, bad);  // mean_dx_small_m of the second row, on line 4
-    const std::string e = error_of(write("notdecimal.csv", text));
+    const std::string file = write("notdecimal.csv", text);
+    const std::string e = error_of(file);
+    std::remove(file.c_str());
     EXPECT_NE(e.find("notdecimal.csv:4: column mean_dx_small_m row 2 = '" + std::string(bad) + "'"), std::string::npos)
         << e;
     EXPECT_TRUE(e.find("not a plain decimal") != std::string::npos || e.find("beyond the largest double") != std::string::npos)
