@@ -29,6 +29,6 @@ for name in paper-smooth-f30 paper-rough2-f30; do
   for window in early late; do
     echo "-- drift_$window"
     out/study/tumbler-paper predict --drift "$f" --drift-group "drift_$window" --radius 0.07 --fill "$fill" \
-      --uncertainty 64 --plots "out/paper/${name}_predicted_$window" | tee "out/paper/${name}_prediction_$window.txt"
+      --uncertainty 64 --plots "out/paper/${name}_predicted_$window" --force | tee "out/paper/${name}_prediction_$window.txt"
   done
 done
