@@ -8,8 +8,10 @@
 #include <tuple>
 #include <utility>
 
-#include "commands.hpp"
 #include "bench/throughput.hpp"
+#include "commands.hpp"
+#include "dem/io/outputs.hpp"
+#include "dem/tumbler/scene.hpp"
 
 namespace app {
 
@@ -60,7 +62,9 @@ void add_bench_command(CLI::App& root) {
   cmd->add_flag("--thread-study", o->thread_study,
                 "after the warm-up, log the 2-thread efficiency from --repeat interleaved rounds of 1 and --threads threads");
   cmd->add_flag("--json", *json, "print the result as JSON on stdout");
-  cmd->callback([o, json, steps, cmd] {
+  auto force = std::make_shared<bool>(false);
+  cmd->add_flag("--force", *force, "replace an existing --save-bed file this program wrote");
+  cmd->callback([o, json, steps, cmd, force] {
     // Negative values stand for "the scene's default" inside BenchOptions; given, they are mistakes.
     const std::string steps_range = "in [1, " + std::to_string(dem::kMaxBenchSteps) + "]";
     const std::tuple<const char*, long long, std::string> counts[] = {{"--steps", steps->first, steps_range},
@@ -73,6 +77,7 @@ void add_bench_command(CLI::App& root) {
         throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) + ": must be " + range);
     o->steps = static_cast<std::uint64_t>(steps->first);
     o->analysis_every = static_cast<std::uint64_t>(steps->second);
+    if (!o->bed_out.empty()) dem::claim_output({o->bed_out, dem::OutputKind::text, dem::kBedHeader}, *force, {o->bed_in});
     const auto r = dem::run_bench(*o, std::cerr);  // checks the rest first (dem::check_bench_options)
     if (*json) dem::print_bench_json(std::cout, r);
     else dem::print_bench(std::cout, r);

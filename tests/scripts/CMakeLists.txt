@@ -12,3 +12,7 @@ if(NOT TUMBLER_FAST_TIER_ONLY)
   add_test(NAME install_binary_and_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(install_binary_and_docs PROPERTIES LABELS verify TIMEOUT 60)
 endif()
+# Every command the README shows answers --help; every script it names exists and parses.
+add_test(NAME readme_commands_answer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.sh
+         $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR}/README.md)
+set_tests_properties(readme_commands_answer PROPERTIES LABELS fast TIMEOUT 60)
