@@ -231,6 +231,7 @@ void add_predict_command(CLI::App& root) {
       std::snprintf(title, sizeof title, "reduced model, R = %.3g m, f = %.2f, φ = %.2f", m.radius,
                     m.fill, m.large_fraction);
       reduced::plot_prediction(o->plots, p, title);
+      for (const char* suffix : {"_profiles.png", "_index.png"}) dem::mark_png(o->plots + suffix);
     }
   });
 }
@@ -308,6 +309,7 @@ void add_phase_command(CLI::App& root) {
     std::snprintf(title, sizeof title, "reduced model phase diagram, f = %.2f, φ = %.2f",
                   o->model.fill, o->model.large_fraction);
     reduced::plot_phase_diagram(o->output, points, o->x.name, o->y.name, title);
+    dem::mark_png(o->output);
     std::cout << "phase diagram: " << nx * ny << " predictions: SLS " << counts[0] << ", LSL "
               << counts[1] << ", none " << counts[2] << ", multi-band " << counts[3] << " -> "
               << o->output << "\n";

@@ -3,13 +3,15 @@
 # program's file, a folder or the command's own input is refused and left as it was; a missing
 # folder is created. predict (--output, --plots), phase (--output, --csv) and verify agreement
 # (--csv) here; run, pipeline and combine in their own tests.
-# Script mode: cmake -DTUMBLER=... -DDRIFT=... -DWORKDIR=... -P this file.
+# Script mode: cmake -DTUMBLER=... -DDRIFT=... -DTHEIR_PNG=... -DWORKDIR=... -P this file.
 file(REMOVE_RECURSE ${WORKDIR})
 file(MAKE_DIRECTORY ${WORKDIR})
 configure_file(${DRIFT} ${WORKDIR}/drift.csv COPYONLY)
 file(WRITE ${WORKDIR}/theirs.h5 "someone else's file")
 file(WRITE ${WORKDIR}/theirs.csv "a,b\n1,2\n")
 file(MAKE_DIRECTORY ${WORKDIR}/pics_profiles.png)
+# Another program's picture (matplotlib's): a PNG, but not one this program wrote.
+configure_file(${THEIR_PNG} ${WORKDIR}/theirs.png COPYONLY)
 
 function(expect_ok what)
   execute_process(COMMAND ${TUMBLER} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -48,6 +50,7 @@ expect_ok("phase" ${phase} --output ${WORKDIR}/phase.png --csv ${WORKDIR}/phase.
 expect_refused("phase onto its earlier picture" "phase.png exists" ${phase} --output ${WORKDIR}/phase.png)
 expect_ok("phase --force onto its earlier picture and grid" ${phase} --output ${WORKDIR}/phase.png --csv ${WORKDIR}/phase.csv --force)
 expect_refused("phase --force onto another program's CSV" "theirs.csv exists and was not written by tumbler" ${phase} --output ${WORKDIR}/phase.png --csv ${WORKDIR}/theirs.csv --force)
+expect_refused("phase --force onto another program's picture" "theirs.png exists and was not written by tumbler" ${phase} --output ${WORKDIR}/theirs.png --force)
 expect_refused("phase --force onto a file that is not a picture" "not-a-picture.png exists and was not written by tumbler" ${phase} --output ${WORKDIR}/not-a-picture.png --force)
 
 file(MAKE_DIRECTORY ${WORKDIR}/runs)

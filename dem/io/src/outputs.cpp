@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "h5/h5.hpp"
 
@@ -18,6 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr char kPngSignature[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+constexpr char kSoftware[] = "Software\0tumbler";  // the tEXt chunk's keyword, NUL, text
 
 std::string head_of(const std::string& path, std::size_t n) {
   std::ifstream f(path, std::ios::binary);
@@ -43,9 +45,31 @@ bool hdf5_by_tumbler(const std::string& path) {
   }
 }
 
-// Pictures (ours, and gnuplot's for us) carry no writer field: a PNG file at the path a command
-// draws to is taken for an earlier picture; anything else there is refused.
-bool png_file(const std::string& path) { return head_of(path, 8) == std::string(kPngSignature, 8); }
+std::string whole(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+bool png_by_tumbler(const std::string& path) {
+  const std::string bytes = whole(path);
+  return bytes.size() > 8 && bytes.compare(0, 8, kPngSignature, 8) == 0 &&
+         bytes.find("tEXt" + std::string(kSoftware, sizeof kSoftware - 1)) != std::string::npos;
+}
+
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t c = 0xffffffffU;
+  for (const char b : bytes) {
+    c ^= static_cast<unsigned char>(b);
+    for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xedb88320U ^ (c >> 1) : c >> 1;
+  }
+  return c ^ 0xffffffffU;
+}
+
+void put_be32(std::string& s, std::uint32_t v) {
+  for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xff);
+}
 
 bool same_file(const fs::path& a, const fs::path& b) {
   std::error_code ec;
@@ -59,7 +83,7 @@ bool written_by_tumbler(const std::string& path, OutputKind kind, const std::str
   if (!fs::is_regular_file(path, ec)) return false;
   switch (kind) {
     case OutputKind::hdf5: return hdf5_by_tumbler(path);
-    case OutputKind::png: return png_file(path);
+    case OutputKind::png: return png_by_tumbler(path);
     case OutputKind::text: {
       return !header.empty() && head_of(path, header.size()) == header;
     }
@@ -102,6 +126,29 @@ void claim_output_dir(const std::string& dir, const std::vector<std::string>& in
   }
   fs::create_directories(dir, ec);
   if (ec) throw OutputError("cannot create the folder " + dir + ": " + ec.message());
+}
+
+std::string png_with_software_text(std::string png) {
+  // A PNG ends with its IEND chunk: length 0, "IEND", CRC (12 bytes).
+  if (png.size() < 8 + 12 || png.compare(0, 8, kPngSignature, 8) != 0 || png.compare(png.size() - 8, 4, "IEND") != 0)
+    throw std::runtime_error("not a PNG stream (no IEND chunk at its end)");
+  const std::string body = "tEXt" + std::string(kSoftware, sizeof kSoftware - 1);
+  std::string chunk;
+  put_be32(chunk, static_cast<std::uint32_t>(body.size() - 4));
+  chunk += body;
+  put_be32(chunk, crc32(body));
+  png.insert(png.size() - 12, chunk);
+  return png;
+}
+
+void mark_png(const std::string& path) {
+  const std::string marked = png_with_software_text(whole(path)), tmp = path + ".mark.tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f.write(marked.data(), static_cast<std::streamsize>(marked.size()));
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  fs::rename(tmp, path);
 }
 
 OutputLock::OutputLock(const std::string& path) : lock_path_(path + ".lock") {

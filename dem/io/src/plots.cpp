@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dem/io/outputs.hpp"
 #include "dem/io/pictures.hpp"
 
 extern char** environ;
@@ -123,6 +124,7 @@ void plot(const std::string& path, const std::string& title, const std::string& 
   }
   run_gnuplot(script, log, path);
   std::error_code ec;
+  mark_png(png);  // this program's picture (outputs.hpp)
   fs::rename(png, path, ec);
   if (ec) throw std::runtime_error("cannot rename " + png + " to " + path + ": " + ec.message());
 }
@@ -179,6 +181,7 @@ void plot_paths_png(const std::string& path, const std::string& title, const std
   }
   run_gnuplot(script, log, path);
   std::error_code ec;
+  mark_png(png);  // this program's picture (outputs.hpp)
   fs::rename(png, path, ec);
   if (ec) throw std::runtime_error("cannot rename " + png + " to " + path + ": " + ec.message());
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "dem/io/outputs.hpp"
 #include "dem/io/pictures.hpp"
 
 namespace dem {
@@ -23,6 +24,7 @@ void write_png(const std::string& path, const Image& image) {
     std::remove(tmp.c_str());
     throw std::runtime_error("cannot write " + path + ": " + png.message);
   }
+  mark_png(tmp);  // this program's picture (outputs.hpp)
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());

@@ -19,7 +19,7 @@ struct OutputError : std::runtime_error {
 enum class OutputKind {
   hdf5,     // root attribute written_by = "tumbler" (or, from before it, a run file's or a
             // prediction's own attributes)
-  png,      // a PNG file (pictures carry no writer field)
+  png,      // a PNG with the tEXt chunk Software = "tumbler" (mark_png)
   text,     // it starts with the header the writer writes (`header`)
   sidecar,  // beside a run file being replaced that was recognised: any regular file
 };
@@ -41,6 +41,12 @@ void claim_output_dir(const std::string& dir, const std::vector<std::string>& in
 
 // Whether `path` is a file of the kind this program writes (claim_output's test).
 bool written_by_tumbler(const std::string& path, OutputKind kind, const std::string& header = "");
+
+// Marks a PNG as this program's: a tEXt chunk Software = "tumbler" before its IEND chunk.
+// Every picture the project writes goes through it (write_png, the gnuplot plots, the reduced
+// model's plots in app/), so that --force may replace it and nothing else.
+std::string png_with_software_text(std::string png_bytes);
+void mark_png(const std::string& path);  // in place, through a temporary file
 
 // Holds `<path>.lock` with an exclusive flock for the object's life: a second run writing the
 // same output is refused (naming the path), not left to corrupt the first. The lock goes with
