@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "dem/io/outputs.hpp"
 #include "dem/io/pictures.hpp"
 #include "dem/tumbler/run.hpp"
 #include "pipeline/pipeline.hpp"
@@ -99,6 +100,7 @@ std::string write_pipeline_report(const std::string& dir, const PipelineResult& 
     const std::string name = w == &r.late ? "late" : "early";
     try {
       reduced::plot_prediction((d / name).string(), w->prediction, "reduced model from the " + w->label + " drift, " + c.name);
+      for (const char* suffix : {"_profiles.png", "_index.png"}) dem::mark_png((d / name).string() + suffix);
     } catch (const std::exception& e) {
       problems.push_back("prediction plot (" + name + "): " + e.what());
     }
