@@ -65,20 +65,18 @@ void add_verify_agreement(CLI::App& verify_cmd) {
       if (rep.failures() > 0) exit_code() = 1;
       return;
     }
+    // Before any work: replaced only with --force, and only a table this command wrote (its
+    // first line, which an empty table has too).
+    const auto first_line = [](const std::string& t) { return t.substr(0, t.find('\n')); };
+    if (!o->output.empty())
+      dem::claim_output({o->output, dem::OutputKind::text, first_line(agreement_table({}, {}, {}, s))}, o->force, {o->runs});
+    if (!o->csv.empty()) dem::claim_output({o->csv, dem::OutputKind::text, first_line(agreement_csv({}))}, o->force, {o->runs});
     std::vector<std::string> running, failed;
     const std::vector<RunRecord> records = evaluate_runs(o->runs, s, running, failed);
     const std::string table = agreement_table(records, running, failed, s);
     std::cout << table;
-    // Replaced only with --force, and only a table this command wrote (same first line).
-    const std::string csv = agreement_csv(records);
-    if (!o->output.empty()) {
-      dem::claim_output({o->output, dem::OutputKind::text, table.substr(0, table.find('\n'))}, o->force, {o->runs});
-      reduced::write_text_atomically(o->output, table);
-    }
-    if (!o->csv.empty()) {
-      dem::claim_output({o->csv, dem::OutputKind::text, csv.substr(0, csv.find('\n'))}, o->force, {o->runs});
-      reduced::write_text_atomically(o->csv, csv);
-    }
+    if (!o->output.empty()) reduced::write_text_atomically(o->output, table);
+    if (!o->csv.empty()) reduced::write_text_atomically(o->csv, agreement_csv(records));
   });
 }
 

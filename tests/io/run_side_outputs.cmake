@@ -50,11 +50,13 @@ endforeach()
 # not the case file itself; each is named and left as it was
 file(WRITE ${WORKDIR}/theirs.h5 "not a tumbler run file")
 file(MAKE_DIRECTORY ${WORKDIR}/folder.h5)
-foreach(target theirs.h5 folder.h5 no-pictures.toml)
+foreach(refusal "theirs.h5 exists and was not written by tumbler" "folder.h5 is a folder"
+        "no-pictures.toml is an input of this command")
+  string(REGEX REPLACE " .*" "" target "${refusal}")
   execute_process(COMMAND ${TUMBLER} run ${WORKDIR}/no-pictures.toml --out ${WORKDIR}/${target} --quiet --force
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(rc EQUAL 0 OR NOT err MATCHES "${target}")
-    message(FATAL_ERROR "--force --out ${target} was not refused naming it:\n${err}")
+  if(rc EQUAL 0 OR NOT err MATCHES "${refusal}")
+    message(FATAL_ERROR "--force --out ${target} was not refused with '${refusal}':\n${err}")
   endif()
 endforeach()
 file(READ ${WORKDIR}/theirs.h5 content)

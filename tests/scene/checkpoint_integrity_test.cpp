@@ -10,6 +10,7 @@
 #include <rapidcheck/gtest.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -170,8 +171,8 @@ TEST_F(CheckpointIntegrity, IntactCheckpointsResume) {
   EXPECT_TRUE(fs::exists(s)) << settled.log;
 }
 
-// A flipped bit anywhere: refused (the 16 bytes of magic, format and kind say foreign or
-// incompatible; everywhere else it is damage).
+// A flipped bit anywhere: refused (in the 8 bytes of the magic it is no tumbler checkpoint, a
+// foreign file; everywhere else, the format and kind fields included, it is damage).
 RC_GTEST_FIXTURE_PROP(CheckpointIntegrity, AFlippedBitIsRefused, ()) {
   for (const auto& [bytes, suffix, from] : {std::tuple{rotation(), ".ckpt", "a"}, {settling(), ".settle.ckpt", "s"}}) {
     std::string b = bytes;
@@ -180,7 +181,7 @@ RC_GTEST_FIXTURE_PROP(CheckpointIntegrity, AFlippedBitIsRefused, ()) {
     CheckpointFault f{};
     const auto r = refused_without_change("a", scratch_run(from, suffix, b), suffix, &f);
     RC_ASSERT(r);
-    if (at >= 16) RC_ASSERT(f == CheckpointFault::damaged);
+    if (at >= 8) RC_ASSERT(f == CheckpointFault::damaged);
   }
 }
 
@@ -258,8 +259,11 @@ TEST_F(CheckpointIntegrity, ACheckpointOfAnotherSeedCaseOrRunFileIsRefusedNaming
 }
 
 TEST_F(CheckpointIntegrity, AFormatThisBuildDoesNotReadIsRefusedAsIncompatible) {
+  // Format 2, as a later build would write it: the format field, and the checksum over it.
   std::string b = rotation();
-  b[8] = static_cast<char>(dem::kCheckpointFormat + 1);  // the format field, outside the checksum
+  b[8] = static_cast<char>(dem::kCheckpointFormat + 1);
+  const std::uint64_t sum = dem::fnv1a64(std::string_view(b).substr(32), dem::fnv1a64(std::string_view(b).substr(0, 24)));
+  std::memcpy(b.data() + 24, &sum, sizeof sum);
   CheckpointFault fault{};
   const auto r = refused_without_change("a", scratch_run("a", ".ckpt", b), ".ckpt", &fault);
   EXPECT_TRUE(r);
@@ -296,7 +300,7 @@ TEST_F(CheckpointIntegrity, AFailureRightAfterAResumeDoesNotCallItsStartGood) {
   const fs::path r = scratch_run("a", ".ckpt", rotation());
   const Outcome o = resume("a", r, dem::RunOptions::Sabotage::non_finite_velocity);
   EXPECT_NE(o.message.find("non-finite"), std::string::npos) << o.message;
-  EXPECT_NE(o.message.find("failed before its next checkpoint, so that checkpoint is not a good start"), std::string::npos)
+  EXPECT_NE(o.message.find("failed before its next checkpoint: this failure starts there"), std::string::npos)
       << o.message;
   EXPECT_EQ(o.message.find("the last good checkpoint is"), std::string::npos) << o.message;
 }

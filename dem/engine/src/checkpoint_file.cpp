@@ -1,5 +1,9 @@
 #include "dem/engine/checkpoint_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -112,12 +116,12 @@ std::string checkpoint_bytes(CheckpointKind kind, const CheckpointIdentity& id, 
   append(out, kCheckpointFormat);
   append(out, static_cast<std::uint32_t>(kind));
   append(out, static_cast<std::uint64_t>(body.size()));
-  append(out, fnv1a64(body));
+  append(out, fnv1a64(body, fnv1a64(out)));  // over the header before it, then the body
   return out + body;
 }
 
 std::string checkpoint_payload(std::string_view file, const std::string& name, CheckpointKind kind,
-                               const CheckpointIdentity& expected) {
+                               const CheckpointIdentity& expected, const CaseComparison& compare) {
   using F = CheckpointFault;
   if (file.size() < sizeof kMagic || std::memcmp(file.data(), kMagic, sizeof kMagic) != 0)
     throw CheckpointError(file.size() < sizeof kMagic ? F::truncated : F::foreign,
@@ -134,9 +138,9 @@ std::string checkpoint_payload(std::string_view file, const std::string& name, C
   std::memcpy(&body_bytes, file.data() + 16, 8);
   std::memcpy(&checksum, file.data() + 24, 8);
   const std::string_view body = file.substr(kHeader);
-  // The checksum first: a flipped bit in the format, kind or length fields is damage, not an
-  // incompatibility.
-  if (fnv1a64(body) != checksum) {
+  // The checksum first (it covers the format, kind and length fields too): a flipped bit there is
+  // damage, not an incompatibility.
+  if (fnv1a64(body, fnv1a64(file.substr(0, kHeader - 8))) != checksum) {
     if (body.size() < body_bytes)
       throw CheckpointError(F::truncated, name + ": checkpoint is truncated (" + std::to_string(file.size()) +
                                               " bytes; its header promises " + std::to_string(kHeader + body_bytes) + ")");
@@ -158,8 +162,12 @@ std::string checkpoint_payload(std::string_view file, const std::string& name, C
   if (id.seed != expected.seed)
     throw CheckpointError(F::foreign, name + ": checkpoint of another run: run.seed (" + std::to_string(id.seed) +
                                           " in the checkpoint, " + std::to_string(expected.seed) + " in this run's case)");
-  if (id.case_text != expected.case_text)
-    throw CheckpointError(F::foreign, name + ": checkpoint of another case: " + case_difference(id.case_text, expected.case_text));
+  if (id.case_text != expected.case_text) {
+    // The same case may be written differently by another build (a new key with its default):
+    // the caller's comparison decides; without one, the first differing key of the texts.
+    const std::string differs = compare ? compare(id.case_text, expected.case_text) : case_difference(id.case_text, expected.case_text);
+    if (!differs.empty()) throw CheckpointError(F::foreign, name + ": checkpoint of another case: " + differs);
+  }
   if (id.run_id != expected.run_id)
     throw CheckpointError(F::foreign, name + ": checkpoint of another run file (run_id " + id.run_id +
                                           "; the run file's is " + expected.run_id + ")");
@@ -181,20 +189,33 @@ CheckpointIdentity checkpoint_identity_of(std::string_view file) {
 void write_checkpoint_file(const std::string& path, CheckpointKind kind, const CheckpointIdentity& id,
                            std::string_view payload, bool keep_previous) {
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
-    const std::string bytes = checkpoint_bytes(kind, id, payload);
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.flush();
-    if (!f) throw std::runtime_error("writing checkpoint " + tmp + " failed");
+  const std::string bytes = checkpoint_bytes(kind, id, payload);
+  // On disk (fsync) before it replaces anything: a crash leaves the old checkpoint or the new.
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write checkpoint " + tmp + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      throw std::runtime_error("writing checkpoint " + tmp + " failed: " + std::strerror(errno));
+    }
+    done += static_cast<std::size_t>(n);
   }
-  if (keep_previous && fs::exists(path)) fs::rename(path, path + ".prev");
+  if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error("writing checkpoint " + tmp + " failed: " + std::strerror(errno));
+  // The one it replaces stays as .prev: a second name for it (a hard link), so that there is a
+  // .ckpt at every moment; the rename then replaces .ckpt in one step.
+  if (keep_previous && fs::exists(path)) {
+    std::error_code ec;
+    fs::remove(path + ".prev", ec);
+    fs::create_hard_link(path, path + ".prev", ec);
+  }
   fs::rename(tmp, path);
 }
 
 CheckpointPayload read_checkpoint_file(const std::string& path, CheckpointKind kind, const CheckpointIdentity& expected,
-                                       std::initializer_list<std::uint64_t> legacy_magics) {
+                                       std::initializer_list<std::uint64_t> legacy_magics, const CaseComparison& compare) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error("cannot read checkpoint " + path);
   std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
@@ -209,7 +230,7 @@ CheckpointPayload read_checkpoint_file(const std::string& path, CheckpointKind k
                                   expected.run_id + ")");
       return {std::move(bytes), true};
     }
-  return {checkpoint_payload(bytes, path, kind, expected), false};
+  return {checkpoint_payload(bytes, path, kind, expected, compare), false};
 }
 
 }  // namespace dem

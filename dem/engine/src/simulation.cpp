@@ -628,6 +628,7 @@ void Simulation::load(std::istream& in) {
 // rebuild's merge needs), the ids are a permutation, and the state is finite.
 void Simulation::check_loaded() const {
   using binary::corrupt;
+  constexpr double kMaxCoordinate = 1e3;  // m: no scene is larger
   const std::size_t n = p_.size();
   if (n > UINT32_MAX) corrupt(std::to_string(n) + " particles");
   for (const auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.fx, &p_.fy,
@@ -648,6 +649,10 @@ void Simulation::check_loaded() const {
       corrupt("particle " + std::to_string(i) + ": radius or mass");
     if (!std::isfinite(p_.x[i] + p_.y[i] + p_.z[i] + p_.vx[i] + p_.vy[i] + p_.vz[i] + p_.wx[i] + p_.wy[i] + p_.wz[i]))
       corrupt("particle " + std::to_string(i) + ": non-finite state");
+    // The cell binning turns positions into integers: beyond this they would overflow.
+    if (std::fabs(p_.x[i]) > kMaxCoordinate || std::fabs(p_.y[i]) > kMaxCoordinate || std::fabs(p_.z[i]) > kMaxCoordinate ||
+        std::fabs(x0_[i]) > kMaxCoordinate || std::fabs(y0_[i]) > kMaxCoordinate || std::fabs(z0_[i]) > kMaxCoordinate)
+      corrupt("particle " + std::to_string(i) + ": a position beyond " + std::to_string(kMaxCoordinate) + " m");
     if (include_[i] > 1) corrupt("particle " + std::to_string(i) + ": search flag");
   }
   std::vector<std::uint8_t> seen(n, 0);
@@ -656,11 +661,19 @@ void Simulation::check_loaded() const {
     seen[id] = 1;
   }
   if (pair_history_.size() != pairs_.size()) corrupt("contact histories");
+  for (const Vec3& h : pair_history_)
+    if (!std::isfinite(h.x + h.y + h.z)) corrupt("a non-finite contact history");
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     if (pairs_[k].i >= pairs_[k].j || pairs_[k].j >= n || (k > 0 && !(pairs_[k - 1] < pairs_[k])))
       corrupt("pair " + std::to_string(k));
-  for (const WallCandidate& w : wall_candidates_)
-    if (w.wall >= walls_.size() || w.i >= n) corrupt("wall contact of particle " + std::to_string(w.i));
+  for (std::size_t k = 0; k < wall_candidates_.size(); ++k) {
+    const WallCandidate& w = wall_candidates_[k];
+    if (w.wall >= walls_.size() || w.i >= n || !std::isfinite(w.history.x + w.history.y + w.history.z))
+      corrupt("wall contact of particle " + std::to_string(w.i));
+    // Sorted by wall, then particle: the rebuild's merge and the lanes' runs assume it.
+    if (k > 0 && std::pair(wall_candidates_[k - 1].wall, wall_candidates_[k - 1].i) >= std::pair(w.wall, w.i))
+      corrupt("wall contacts out of order");
+  }
   if (active_fixed_ > n) corrupt("active wall particles");
   if (!std::isfinite(time_) || !std::isfinite(fixed_omega_) || !std::isfinite(fixed_angle_)) corrupt("clocks");
 }

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -158,14 +159,25 @@ OutputLock::OutputLock(const std::string& path) : lock_path_(path + ".lock") {
     fs::create_directories(dir, ec);
     if (ec) throw OutputError("cannot create the folder " + dir.string() + " for " + path + ": " + ec.message());
   }
-  fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw OutputError("cannot create the lock " + lock_path_ + ": " + std::strerror(errno));
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+  // The holder removes the file when it is done: a lock taken on a file that was removed (or
+  // replaced) meanwhile is no lock, and is taken again on the file the path now names.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw OutputError("cannot create the lock " + lock_path_ + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      fd_ = -1;
+      throw OutputError(path + " is being written by another tumbler process (it holds " + lock_path_ +
+                        "); refusing to write it at the same time");
+    }
+    struct stat held {}, named {};
+    if (::fstat(fd_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
+        held.st_ino == named.st_ino)
+      return;
     ::close(fd_);
     fd_ = -1;
-    throw OutputError(path + " is being written by another tumbler process (it holds " + lock_path_ +
-                      "); refusing to write it at the same time");
   }
+  throw OutputError("cannot take the lock " + lock_path_ + ": it keeps being replaced");
 }
 
 OutputLock::~OutputLock() {

@@ -241,9 +241,12 @@ void CaseRun::check_resumed_case() {
   Case started = parse_case(read_attribute_string(partial, "case_toml"), "the run's stored case");
   started.skin = c_.skin;
   started.threads = c_.threads;
-  if (!same_case(started, c_))
-    throw std::runtime_error("--resume: " + o_.case_path + " differs from the case this run was started with"
+  if (!same_case(started, c_)) {
+    const auto d = case_differences(started, c_);
+    throw std::runtime_error("--resume: " + o_.case_path + " differs from the case this run was started with" +
+                             (d.empty() ? std::string() : ": " + d.front().key + " = " + d.front().b + " here, " + d.front().a + " in the run") +
                              " (only [contact] skin_mm and [run] threads may change)");
+  }
   id_ = checkpoint_identity(c_, has_attribute(partial, "run_id") ? read_attribute_string(partial, "run_id") : "");
 }
 
@@ -269,8 +272,8 @@ std::string CaseRun::last_good_checkpoint() const {
            (prev ? "; the one before it is " + ckpt_ + ".prev" : "") + ")";
   if (resumed_t_ >= 0)
     return "the run resumed from " + ckpt_ + " (t = " + std::to_string(resumed_t_) +
-           " s of rotation) and failed before its next checkpoint, so that checkpoint is not a good start; " +
-           (prev ? "the one before it is " + ckpt_ + ".prev" : "no earlier checkpoint is kept");
+           " s of rotation) and failed before its next checkpoint: this failure starts there, and resuming it replays it; " +
+           (prev ? "the checkpoint written before it is " + ckpt_ + ".prev" : "no earlier checkpoint is kept");
   return "no checkpoint was written before it";
 }
 

@@ -13,6 +13,18 @@ namespace {
 constexpr std::uint64_t kCkptMagic = 0x31545055534e5552ULL;    // "RUNSUPT1"
 constexpr std::uint64_t kSettleMagic = 0x31454c5454455353ULL;  // "SSETTLE1"
 
+// Two case texts are the same case when they parse to the same case (another build may write a
+// case differently: a new key at its default, another number format); otherwise the first key
+// that differs. Skin and threads are already left out of both (checkpoint_identity).
+std::string case_text_difference(const std::string& stored, const std::string& expected) {
+  try {
+    const auto d = case_differences(parse_case(stored, "the checkpoint's case"), parse_case(expected, "this run's case"));
+    return d.empty() ? "" : d.front().key + " (" + d.front().a + " in the checkpoint, " + d.front().b + " in this run's case)";
+  } catch (const CaseError& e) {
+    return std::string("its case does not parse (") + e.what() + ")";
+  }
+}
+
 // The payload must be read to its last byte: anything after it is damage.
 void expect_end(std::istream& in) {
   if (in.peek() != std::char_traits<char>::eof()) binary::corrupt("bytes after the end of the state");
@@ -87,7 +99,7 @@ void write_settle_checkpoint(const std::string& path, const CheckpointIdentity& 
 }
 
 SettlePoint read_settle_checkpoint(const std::string& path, const CheckpointIdentity& id, Simulation& sim, bool& legacy) {
-  const CheckpointPayload payload = read_checkpoint_file(path, CheckpointKind::settling, id, {kSettleMagic});
+  const CheckpointPayload payload = read_checkpoint_file(path, CheckpointKind::settling, id, {kSettleMagic}, case_text_difference);
   legacy = payload.legacy;
   try {
     std::istringstream in(payload.bytes);
@@ -118,7 +130,7 @@ void write_checkpoint(const std::string& path, const CheckpointIdentity& id, con
 
 bool read_checkpoint(const std::string& path, const CheckpointIdentity& id, Simulation& sim, RunState& st,
                      PassTracker& tracker, TrajectoryAverager& traj) {
-  const CheckpointPayload payload = read_checkpoint_file(path, CheckpointKind::rotation, id, {kCkptMagic});
+  const CheckpointPayload payload = read_checkpoint_file(path, CheckpointKind::rotation, id, {kCkptMagic}, case_text_difference);
   try {
     std::istringstream in(payload.bytes);
     st = load_state(in);
@@ -127,7 +139,8 @@ bool read_checkpoint(const std::string& path, const CheckpointIdentity& id, Simu
     sim.load(in);
     expect_end(in);
     const std::size_t n = sim.particles().size();
-    if (tracker.particles() != n || traj.particles() != n)
+    // (A checkpoint from before the averaged trajectories has none: nothing is recorded then.)
+    if (tracker.particles() != n || (traj.particles() != n && !(traj.particles() == 0 && !traj.recorded())))
       binary::corrupt("the drift tracker or the trajectories hold another particle count than the simulation");
     if (st.rotation_step0 > sim.steps()) binary::corrupt("rotation began after the checkpoint's step");
   } catch (const CheckpointError& e) {

@@ -332,6 +332,9 @@ namespace {
 // Two particles of a bed overlapping by more than this share of r_i + r_j are not a settled bed
 // (one settles to overlaps of a few per cent at most: the run's "largest overlap").
 constexpr double kBedOverlapLimit = 0.1;
+// A bed's particles lie within the largest tumbler a case allows (radius_m <= 1 m) and are no
+// larger than its largest particle (d_mm <= 50, polydispersity < 1).
+constexpr double kMaxBedCoordinate = 2.0, kMaxBedRadius = 0.05;
 
 void check_bed_overlaps(const Particles& p, const std::vector<long>& line_of, const std::string& source) {
   double rmax = 0;
@@ -390,7 +393,13 @@ Particles read_bed(std::istream& in, const std::string& source, double density) 
       throw std::runtime_error(at + "species = " + std::to_string(f[0]) + ": must be 0 (small) or 1 (large)");
     const int s = static_cast<int>(f[0]);
     const double r = f[1], *v = f + 2;
-    if (!(r > 0)) throw std::runtime_error(at + "radius_m = " + std::to_string(r) + ": must be > 0");
+    if (!(r > 0 && r <= kMaxBedRadius))
+      throw std::runtime_error(at + "radius_m = " + std::to_string(r) + ": must be in (0, " + std::to_string(kMaxBedRadius) + "] m");
+    // (Before the overlap check bins them: no tumbler is this large, and beyond it the bins overflow.)
+    for (int k = 0; k < 3; ++k)
+      if (std::fabs(v[k]) > kMaxBedCoordinate)
+        throw std::runtime_error(at + names[2 + k] + " = " + std::to_string(v[k]) + ": beyond " +
+                                 std::to_string(kMaxBedCoordinate) + " m from the centre (no tumbler is that large)");
     const auto i = p.add({v[0], v[1], v[2]}, r, density, s);
     p.set_velocity(i, {v[3], v[4], v[5]});
     p.set_spin(i, {v[6], v[7], v[8]});

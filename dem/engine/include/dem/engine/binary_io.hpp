@@ -16,7 +16,11 @@
 
 namespace dem::binary {
 
-[[noreturn]] inline void truncated() { throw CheckpointError(CheckpointFault::truncated, "checkpoint is truncated"); }
+// A short read: the file's length was checked (or, before format 1, could not be), so the state
+// itself ends early.
+[[noreturn]] inline void truncated() {
+  throw CheckpointError(CheckpointFault::damaged, "checkpoint is damaged (its state ends early)");
+}
 [[noreturn]] inline void corrupt(const std::string& what) {
   throw CheckpointError(CheckpointFault::damaged, "checkpoint is damaged (" + what + ")");
 }

@@ -7,12 +7,13 @@
 //   u32      format version (kCheckpointFormat)
 //   u32      kind (CheckpointKind)
 //   u64      body bytes: the identity and the payload
-//   u64      FNV-1a 64 of the body
+//   u64      FNV-1a 64 of the 24 bytes before it, then of the body
 //   identity: u64 seed, u64 length + case text, u64 length + run id
 //   payload  (the simulation's and the run's own state)
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
@@ -47,8 +48,12 @@ struct CheckpointIdentity {
 // FNV-1a, 64 bits: any change of one byte changes it (each step is a bijection of the state).
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ULL);
 
-// Writes the envelope and payload to `path` + ".tmp", then renames it onto `path`; with
-// `keep_previous`, an existing `path` is first renamed to `path` + ".prev".
+// How the caller compares a checkpoint's case text with its own: "" when they are the same case,
+// else what differs. Without one, the texts must be equal.
+using CaseComparison = std::function<std::string(const std::string& stored, const std::string& expected)>;
+
+// Writes the envelope and payload to `path` + ".tmp" (fsync), then renames it onto `path`; with
+// `keep_previous`, an existing `path` is kept as `path` + ".prev" (a hard link).
 void write_checkpoint_file(const std::string& path, CheckpointKind kind, const CheckpointIdentity& id,
                            std::string_view payload, bool keep_previous = false);
 
@@ -62,7 +67,8 @@ struct CheckpointPayload {
 };
 CheckpointPayload read_checkpoint_file(const std::string& path, CheckpointKind kind,
                                        const CheckpointIdentity& expected,
-                                       std::initializer_list<std::uint64_t> legacy_magics = {});
+                                       std::initializer_list<std::uint64_t> legacy_magics = {},
+                                       const CaseComparison& compare = {});
 
 // The identity a checkpoint's bytes claim, unchecked (tools and tests); throws CheckpointError
 // when the bytes are not an envelope.
@@ -71,6 +77,6 @@ CheckpointIdentity checkpoint_identity_of(std::string_view file_bytes);
 // The envelope of bytes already in memory (the property tests mutate them).
 std::string checkpoint_bytes(CheckpointKind kind, const CheckpointIdentity& id, std::string_view payload);
 std::string checkpoint_payload(std::string_view file_bytes, const std::string& name, CheckpointKind kind,
-                               const CheckpointIdentity& expected);
+                               const CheckpointIdentity& expected, const CaseComparison& compare = {});
 
 }  // namespace dem
