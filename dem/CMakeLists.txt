@@ -35,6 +35,7 @@ dem_layer(io
   io/src/pictures.cpp
   io/src/plots.cpp
   io/src/outputs.cpp
+  io/src/run_file_vocabulary.cpp
 )
 target_link_libraries(dem_io PUBLIC dem_engine h5 PRIVATE PNG::PNG)
 
