@@ -46,6 +46,7 @@ find_package(tomlplusplus REQUIRED)
 set(HDF5_PREFER_PARALLEL FALSE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # Build provenance (git revision, flags) is regenerated on every build: dem/io/cmake/provenance.cmake.

@@ -37,7 +37,7 @@ dem_layer(io
   io/src/outputs.cpp
   io/src/run_file_vocabulary.cpp
 )
-target_link_libraries(dem_io PUBLIC dem_engine h5 PRIVATE PNG::PNG)
+target_link_libraries(dem_io PUBLIC dem_engine h5 PRIVATE PNG::PNG ZLIB::ZLIB)  # zlib: the PNG chunk CRC
 
 dem_layer(analysis
   analysis/src/analysis.cpp

@@ -8,8 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <map>
-#include <sstream>
 
 namespace dem {
 
@@ -51,37 +49,6 @@ struct Cursor {
     return s;
   }
 };
-
-// "section.key" → value, from the case text's "[section]" and "key = value" lines.
-std::map<std::string, std::string> case_keys(const std::string& text) {
-  std::map<std::string, std::string> keys;
-  std::istringstream in(text);
-  std::string line, section;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (line[0] == '[') {
-      section = line.substr(1, line.find(']') - 1);
-      continue;
-    }
-    const auto eq = line.find(" = ");
-    if (eq == std::string::npos) continue;
-    keys[section + "." + line.substr(0, eq)] = line.substr(eq + 3);
-  }
-  return keys;
-}
-
-// The first key whose value differs between the checkpoint's case and this run's.
-std::string case_difference(const std::string& stored, const std::string& expected) {
-  const auto a = case_keys(stored), b = case_keys(expected);
-  for (const auto& [key, value] : b) {
-    const auto it = a.find(key);
-    if (it == a.end()) return key + " (absent from the checkpoint's case; " + value + " in this run's)";
-    if (it->second != value) return key + " (" + it->second + " in the checkpoint, " + value + " in this run's case)";
-  }
-  for (const auto& [key, value] : a)
-    if (!b.count(key)) return key + " (" + value + " in the checkpoint; absent from this run's case)";
-  return "the case text (same keys and values, different layout)";
-}
 
 }  // namespace
 
@@ -164,8 +131,8 @@ std::string checkpoint_payload(std::string_view file, const std::string& name, C
                                           " in the checkpoint, " + std::to_string(expected.seed) + " in this run's case)");
   if (id.case_text != expected.case_text) {
     // The same case may be written differently by another build (a new key with its default):
-    // the caller's comparison decides; without one, the first differing key of the texts.
-    const std::string differs = compare ? compare(id.case_text, expected.case_text) : case_difference(id.case_text, expected.case_text);
+    // the caller's comparison decides; without one, the texts must be equal.
+    const std::string differs = compare ? compare(id.case_text, expected.case_text) : "its case text differs from this run's";
     if (!differs.empty()) throw CheckpointError(F::foreign, name + ": checkpoint of another case: " + differs);
   }
   if (id.run_id != expected.run_id)

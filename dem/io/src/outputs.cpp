@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cerrno>
 #include <cstring>
@@ -59,17 +60,21 @@ bool png_by_tumbler(const std::string& path) {
          bytes.find("tEXt" + std::string(kSoftware, sizeof kSoftware - 1)) != std::string::npos;
 }
 
-std::uint32_t crc32(const std::string& bytes) {
-  std::uint32_t c = 0xffffffffU;
-  for (const char b : bytes) {
-    c ^= static_cast<unsigned char>(b);
-    for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xedb88320U ^ (c >> 1) : c >> 1;
-  }
-  return c ^ 0xffffffffU;
-}
-
 void put_be32(std::string& s, std::uint32_t v) {
   for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xff);
+}
+
+// The folder `path` goes into, created when missing; refused when it is not a folder.
+void make_folder_of(const std::string& path) {
+  const fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) return;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    fs::create_directories(dir, ec);
+    if (ec) throw OutputError("cannot create the folder " + dir.string() + " for " + path + ": " + ec.message());
+  } else if (!fs::is_directory(dir, ec)) {
+    throw OutputError(path + ": " + dir.string() + " is not a folder");
+  }
 }
 
 bool same_file(const fs::path& a, const fs::path& b) {
@@ -108,13 +113,7 @@ void claim_output(const OutputClaim& out, bool force, const std::vector<std::str
       throw OutputError(out.path + " exists and was not written by tumbler (it is not the kind of file this command writes); "
                         "refusing to replace it, also with --force");
   }
-  const fs::path dir = p.parent_path();
-  if (!dir.empty() && !fs::exists(dir)) {
-    fs::create_directories(dir, ec);
-    if (ec) throw OutputError("cannot create the folder " + dir.string() + " for " + out.path + ": " + ec.message());
-  } else if (!dir.empty() && !fs::is_directory(dir)) {
-    throw OutputError(out.path + ": " + dir.string() + " is not a folder");
-  }
+  make_folder_of(out.path);
 }
 
 void claim_output_dir(const std::string& dir, const std::vector<std::string>& inputs) {
@@ -137,7 +136,7 @@ std::string png_with_software_text(std::string png) {
   std::string chunk;
   put_be32(chunk, static_cast<std::uint32_t>(body.size() - 4));
   chunk += body;
-  put_be32(chunk, crc32(body));
+  put_be32(chunk, static_cast<std::uint32_t>(::crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
   png.insert(png.size() - 12, chunk);
   return png;
 }
@@ -153,12 +152,7 @@ void mark_png(const std::string& path) {
 }
 
 OutputLock::OutputLock(const std::string& path) : lock_path_(path + ".lock") {
-  const fs::path dir = fs::path(lock_path_).parent_path();
-  if (!dir.empty() && !fs::exists(dir)) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw OutputError("cannot create the folder " + dir.string() + " for " + path + ": " + ec.message());
-  }
+  make_folder_of(path);
   // The holder removes the file when it is done: a lock taken on a file that was removed (or
   // replaced) meanwhile is no lock, and is taken again on the file the path now names.
   for (int attempt = 0; attempt < 100; ++attempt) {

@@ -299,6 +299,15 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   return parse_case_table(std::move(root), path, std::move(given));
 }
 
+std::string case_key_origin(const std::string& path, const std::vector<std::string>& overrides,
+                            const std::string& dotted_key) {
+  for (const std::string& o : overrides)
+    if (o.rfind(dotted_key + "=", 0) == 0) return "--set " + o;
+  const toml::table root = parse_toml(read_case_text(path), path);
+  const toml::node* n = root.at_path(dotted_key).node();
+  return n && n->source().begin.line > 0 ? path + ":" + std::to_string(n->source().begin.line) : path;
+}
+
 std::string to_toml(const Case& c) {
   std::ostringstream o;
   auto num = [](double v) { return float_text(v); };

@@ -149,7 +149,6 @@ class CaseRun {
   // Their parts.
   void add_windows(PassTracker& t) const;
   void claim_outputs() const;
-  std::string key_origin(const std::string& section, const std::string& key) const;
   void check_resumed_case();
   void take_cost_settings(double checkpoint_skin);
   void save_checkpoint();
@@ -322,23 +321,6 @@ SettlePoint CaseRun::resume_settling() {
   return from;
 }
 
-// Where the user gave `section.key`: its --set, or the case file's line ("case.toml:7").
-std::string CaseRun::key_origin(const std::string& section, const std::string& key) const {
-  for (const std::string& s : o_.overrides)
-    if (s.rfind(section + "." + key + "=", 0) == 0) return "--set " + s;
-  std::ifstream f(o_.case_path);
-  std::string line, at;
-  for (int n = 1; std::getline(f, line); ++n) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first == std::string::npos) continue;
-    if (line[first] == '[') at = line.substr(first + 1, line.find(']') - first - 1);
-    else if (at == section && line.compare(first, key.size(), key) == 0 &&
-             line.find_first_not_of(" \t", first + key.size()) == line.find('=', first))
-      return o_.case_path + ":" + std::to_string(n) + ": " + section + "." + key;
-  }
-  return o_.case_path + ": " + section + "." + key;
-}
-
 // Before a new run writes anything: without --force nothing of an earlier run is overwritten;
 // with it, only what this program wrote is replaced (the run file and its partial, recognised by
 // their attributes, then the pictures and tables beside them); the case and the bed are never
@@ -352,7 +334,7 @@ void CaseRun::claim_outputs() const {
   claim_output({partial, OutputKind::hdf5}, o_.force, inputs);
   const bool ours = fs::exists(o_.output) || fs::exists(partial);  // and recognised, or refused above
   std::vector<std::string> beside = side_outputs(o_.output, c_.rpm);
-  beside.push_back(base_of(o_.output) + ".xmf");
+  beside.push_back(xdmf_path(o_.output));
   for (const std::string& f : beside) {
     if (!o_.force && fs::exists(f)) throw RunFileError(f + " exists (an earlier run's); refusing to overwrite it (use --force to replace it)");
     const bool png = f.size() > 4 && f.compare(f.size() - 4, 4, ".png") == 0;
@@ -376,7 +358,7 @@ bool CaseRun::start_new() {
     try {
       poured = pour_loose_bed(c_, c_.seed, log_, [this] { return stop_due(); });
     } catch (const std::invalid_argument& e) {  // the loose start cannot place this fill
-      throw CaseError(key_origin("tumbler", "fill") + ": " + e.what());
+      throw CaseError(case_key_origin(o_.case_path, o_.overrides, "tumbler.fill") + ": tumbler.fill: " + e.what());
     }
     if (poured.stopped) {
       log_ << "stopped after " << since_start() << " s wall while pouring the loose bed (stage " << poured.stages + 1

@@ -73,6 +73,10 @@ struct CaseError : std::runtime_error {
 // before validation, each validated exactly as a key of the file (errors name the --set).
 Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
 Case parse_case(const std::string& toml_text, const std::string& source_name = "<string>");
+// Where `section.key` of the case was given, as the parser's own messages name it: its --set, or
+// "path:line" (just "path" when the file leaves it at its default).
+std::string case_key_origin(const std::string& path, const std::vector<std::string>& overrides,
+                            const std::string& dotted_key);
 // The case as TOML, such that parse_case(to_toml(c)) == c (stored in every run's output).
 std::string to_toml(const Case& c);
 // True when a and b agree in every field a case file carries (d_w only for rough walls; the
