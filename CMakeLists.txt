@@ -43,6 +43,7 @@ find_package(GSL REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # every --json output
 set(HDF5_PREFER_PARALLEL FALSE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PNG REQUIRED)

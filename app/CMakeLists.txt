@@ -12,7 +12,7 @@ add_executable(tumbler
   cmd_verify_agreement.cpp
 )
 target_link_libraries(tumbler PRIVATE pipeline dem_peers bench_throughput reduced verify CLI11::CLI11 tumbler_warnings)
-target_link_libraries(tumbler PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(tumbler PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_definitions(tumbler PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # `cmake --install BUILD --prefix P`: the binary, and the documentation users read beside it.

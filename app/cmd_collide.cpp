@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "verify/collision.hpp"
 
 namespace app {
@@ -69,19 +70,15 @@ void add_collide_command(CLI::App& root) {
         {"max_overlap_m", r.max_overlap},
         {"kinetic_energy_before_J", r.kinetic_before},
         {"kinetic_energy_after_J", r.kinetic_after},
-        {"steps", static_cast<double>(r.steps)},
     };
     if (o->json) {
-      std::cout << "{";
-      bool first = true;
-      for (const auto& [k, v] : rows) {
-        std::printf("%s\n  \"%s\": %.17g", first ? "" : ",", k, v);
-        first = false;
-      }
-      std::fflush(stdout);
-      std::cout << "\n}\n";
+      Json j;
+      for (const auto& [k, v] : rows) j[k] = v;
+      j["steps"] = r.steps;
+      print_json(j);
     } else {
       for (const auto& [k, v] : rows) std::printf("%-32s %.10g\n", k, v);
+      std::printf("%-32s %llu\n", "steps", static_cast<unsigned long long>(r.steps));
     }
   });
 }

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "reduced/geometry.hpp"
 
 namespace app {
@@ -45,13 +46,9 @@ void add_geometry_command(CLI::App& root) {
         {"i_sls", sls},
     };
     if (o->json) {
-      std::printf("{");
-      bool first = true;
-      for (const auto& [k, v] : rows) {
-        std::printf("%s\n  \"%s\": %.17g", first ? "" : ",", k, v);
-        first = false;
-      }
-      std::printf("\n}\n");
+      Json j;
+      for (const auto& [k, v] : rows) j[k] = v;
+      print_json(j);
       return;
     }
     std::printf("bed of a sphere R = %.4g m filled to f = %.4g (large share %.4g)\n", o->radius,

@@ -1,4 +1,4 @@
-// `tumbler pipeline CASE [--out DIR] [--quick]`: DEM run -> reduced predictions from the early and
+// `tumbler pipeline CASE [--out-dir DIR] [--quick]`: DEM run -> reduced predictions from the early and
 // late drift windows -> DIR/report.md (pipeline/pipeline.hpp).
 #include <CLI/CLI.hpp>
 
@@ -19,7 +19,7 @@ void add_pipeline_command(CLI::App& root) {
   auto* cmd = root.add_subcommand("pipeline", "DEM run, reduced predictions from its early and late drift "
                                               "windows, and a one-page report (report.md)");
   cmd->add_option("case", o->case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out_dir, "output directory (run.h5, report.md, pictures)")->capture_default_str();
+  cmd->add_option("--out-dir", o->out_dir, "output folder (run.h5, report.md, pictures)")->capture_default_str();
   cmd->add_flag("--quick", o->quick, "cap the rotation at the late window's start + 3 s (CI; use a tiny case)");
   cmd->add_option("--settings", o->settings_path, "prediction settings (default docs/agreement-settings.toml)")
       ->check(CLI::ExistingFile);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "dem/io/outputs.hpp"
 #include "dem/io/provenance.hpp"
 #include "pipeline/run_inputs.hpp"
@@ -96,48 +97,53 @@ std::optional<reduced::DriftTable> drift_table_for(const ModelOptions& m, const 
   return table;
 }
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
+Json spread_json(const reduced::PredictionSpread* u) {
+  if (!u) return nullptr;
+  return {{"samples", u->samples},
+          {"failed", u->failed},
+          {"I_inf_mean", u->index_mean},
+          {"I_inf_sd", u->index_sd},
+          {"t_half_mean_s", u->t_half_mean},
+          {"t_half_sd_s", u->t_half_sd},
+          {"patterns", {{"SLS", u->sls}, {"LSL", u->lsl}, {"none", u->none}, {"multi-band", u->other}}}};
+}
+
+Json prediction_json(const reduced::Prediction& p, const ModelOptions& m, const reduced::PredictionSpread* u) {
+  const auto& s = p.transient.stats;
+  Json j;
+  j["pattern"] = reduced::to_string(p.pattern);
+  j["I_inf"] = p.index_final;
+  j["I_steady_analytic"] = p.index_steady_analytic;
+  j["t_half_s"] = p.t_half;
+  j["I_max"] = p.index_max;
+  j["bands"] = p.bands;
+  j["steady_reached"] = p.transient.steady;
+  j["t_end_s"] = p.transient.t_end;
+  j["max_rel_volume_error"] = p.transient.max_volume_error;
+  j["source"] = m.drift.empty() ? "closure" : m.drift;
+  j["radius_m"] = m.radius;
+  j["fill"] = m.fill;
+  j["large_fraction"] = m.large_fraction;
+  j["inputs_from"] = {{"radius_m", m.radius_from}, {"fill", m.fill_from}, {"large_fraction", m.large_fraction_from}};
+  j["cells"] = m.solver.cells;
+  j["rel_tol"] = m.solver.rel_tol;
+  j["abs_tol"] = m.solver.abs_tol;
+  j["wall_time_s"] = p.wall_seconds;
+  j["uncertainty"] = spread_json(u);
+  j["solver"] = {{"steps", s.steps},
+                 {"rhs_evals", s.rhs_evals},
+                 {"jac_evals", s.jac_evals},
+                 {"lin_setups", s.lin_setups},
+                 {"newton_iters", s.nonlin_iters},
+                 {"newton_conv_fails", s.nonlin_conv_fails},
+                 {"err_test_fails", s.err_test_fails}};
+  return j;
+}
+
+std::string shortest(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.12g", v);
   return b;
-}
-
-std::string spread_json(const reduced::PredictionSpread* u) {
-  if (!u) return "null";
-  std::ostringstream o;
-  o << "{\"samples\": " << u->samples << ", \"failed\": " << u->failed << ", \"I_inf_mean\": " << json_number(u->index_mean)
-    << ", \"I_inf_sd\": " << json_number(u->index_sd) << ", \"t_half_mean\": " << json_number(u->t_half_mean)
-    << ", \"t_half_sd\": " << json_number(u->t_half_sd) << ", \"patterns\": {\"SLS\": " << u->sls << ", \"LSL\": " << u->lsl
-    << ", \"none\": " << u->none << ", \"multi-band\": " << u->other << "}}";
-  return o.str();
-}
-
-void print_json(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m,
-                const reduced::PredictionSpread* u) {
-  const auto& s = p.transient.stats;
-  out << "{\n  \"pattern\": \"" << reduced::to_string(p.pattern) << "\",\n"
-      << "  \"I_inf\": " << json_number(p.index_final) << ",\n"
-      << "  \"I_steady_analytic\": " << json_number(p.index_steady_analytic) << ",\n"
-      << "  \"t_half\": " << json_number(p.t_half) << ",\n"
-      << "  \"I_max\": " << json_number(p.index_max) << ",\n"
-      << "  \"bands\": " << p.bands << ",\n"
-      << "  \"steady_reached\": " << (p.transient.steady ? "true" : "false") << ",\n"
-      << "  \"t_end\": " << json_number(p.transient.t_end) << ",\n"
-      << "  \"max_rel_volume_error\": " << json_number(p.transient.max_volume_error) << ",\n"
-      << "  \"source\": \"" << (m.drift.empty() ? "closure" : m.drift) << "\",\n"
-      << "  \"radius_m\": " << json_number(m.radius) << ", \"fill\": " << json_number(m.fill)
-      << ", \"large_fraction\": " << json_number(m.large_fraction) << ",\n"
-      << "  \"inputs_from\": {\"radius_m\": \"" << m.radius_from << "\", \"fill\": \"" << m.fill_from
-      << "\", \"large_fraction\": \"" << m.large_fraction_from << "\"},\n"
-      << "  \"cells\": " << m.solver.cells << ", \"rel_tol\": " << json_number(m.solver.rel_tol)
-      << ", \"abs_tol\": " << json_number(m.solver.abs_tol) << ",\n"
-      << "  \"wall_seconds\": " << json_number(p.wall_seconds) << ",\n"
-      << "  \"uncertainty\": " << spread_json(u) << ",\n"
-      << "  \"solver\": {\"steps\": " << s.steps << ", \"rhs_evals\": " << s.rhs_evals
-      << ", \"jac_evals\": " << s.jac_evals << ", \"lin_setups\": " << s.lin_setups
-      << ", \"newton_iters\": " << s.nonlin_iters << ", \"newton_conv_fails\": "
-      << s.nonlin_conv_fails << ", \"err_test_fails\": " << s.err_test_fails << "}\n}\n";
 }
 
 void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m,
@@ -191,14 +197,14 @@ void add_predict_command(CLI::App& root) {
                                   "Reduced model: predict the band pattern (SLS/LSL), I_inf and "
                                   "t_half from a drift table or the drift-curvature closure");
   add_model_options(cmd, o->model);
-  cmd->add_flag("--json", o->json, "print pattern, I_inf, I_steady_analytic, t_half as JSON");
-  cmd->add_option("--output", o->output, "write c(x,t) and I(t) to this HDF5 file");
+  cmd->add_flag("--json", o->json, "print pattern, I_inf, I_steady_analytic, t_half_s and the inputs as JSON");
+  cmd->add_option("--out", o->output, "write I(t) and the profiles c(x, t) to this HDF5 file");
   cmd->add_option("--plots", o->plots, "write <prefix>_profiles.png and <prefix>_index.png");
   cmd->add_option("--uncertainty", o->uncertainty,
                   "also resample the drift table N times within its sampling error (its pass counts) "
                   "and report the spread of I_inf, t_half and the pattern")
       ->check(CLI::Range(2, 10000))->needs("--drift");
-  cmd->add_flag("--force", o->force, "replace an existing --output or --plots this command wrote");
+  cmd->add_flag("--force", o->force, "replace an existing --out or --plots this command wrote");
   cmd->add_flag("--override", o->override_file,
                 "with --drift RUN.h5: let --radius, --fill or --large-fraction differ from the run file's values");
   cmd->callback([o, cmd] {
@@ -217,12 +223,12 @@ void add_predict_command(CLI::App& root) {
     std::optional<reduced::PredictionSpread> u;
     if (o->uncertainty > 0)  // --uncertainty needs --drift, so the table is there
       u = reduced::predict_spread(bed, *table, m.large_fraction, m.solver, o->uncertainty, 1);
-    if (o->json) print_json(std::cout, p, m, u ? &*u : nullptr);
+    if (o->json) print_json(prediction_json(p, m, u ? &*u : nullptr));
     else print_summary(std::cout, p, m, u ? &*u : nullptr);
     if (!o->output.empty()) {
       reduced::Attributes extra = {{"source", m.drift.empty() ? "closure" : m.drift},
                                    {"cells", std::to_string(m.solver.cells)},
-                                   {"rel_tol", json_number(m.solver.rel_tol)},
+                                   {"rel_tol", shortest(m.solver.rel_tol)},
                                    {"git_revision", dem::build_info().git_revision}};
       reduced::write_prediction_hdf5(o->output, p, bed, m.large_fraction, extra);
     }
@@ -247,7 +253,7 @@ void add_phase_command(CLI::App& root) {
     Axis x{"curvature", {0.0, 0.2}, 21}, y{"surface-drift", {0.0, 0.1}, 21};
     std::string output = "phase.png", csv;
     int threads = 2;
-    bool force = false;
+    bool force = false, json = false;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = root.add_subcommand("phase", "Reduced model: phase diagram of pattern and I_inf "
@@ -261,10 +267,11 @@ void add_phase_command(CLI::App& root) {
   cmd->add_option("--y-axis", o->y.name, "parameter on y (" + axes + ")")->capture_default_str();
   cmd->add_option("--y-range", o->y.range, "y range lo hi")->capture_default_str();
   cmd->add_option("--y-points", o->y.points, "points on y")->check(CLI::Range(2, 400));
-  cmd->add_option("--output", o->output, "PNG picture")->capture_default_str();
+  cmd->add_option("--out", o->output, "PNG picture")->capture_default_str();
   cmd->add_option("--csv", o->csv, "also write the grid as CSV");
   cmd->add_option("--threads", o->threads, "worker threads")->check(CLI::Range(1, 64));
-  cmd->add_flag("--force", o->force, "replace an existing --output or --csv this command wrote");
+  cmd->add_flag("--force", o->force, "replace an existing --out or --csv this command wrote");
+  cmd->add_flag("--json", o->json, "print the grid, the pattern counts and the outputs as JSON");
   cmd->callback([o] {
     const std::string csv_header = o->x.name + "," + o->y.name + ",I_inf,pattern";
     dem::claim_output({o->output, dem::OutputKind::png}, o->force);
@@ -310,6 +317,21 @@ void add_phase_command(CLI::App& root) {
                   o->model.fill, o->model.large_fraction);
     reduced::plot_phase_diagram(o->output, points, o->x.name, o->y.name, title);
     dem::mark_png(o->output);
+    if (o->json) {
+      Json j;
+      j["x_axis"] = o->x.name;
+      j["y_axis"] = o->y.name;
+      j["fill"] = o->model.fill;
+      j["large_fraction"] = o->model.large_fraction;
+      j["predictions"] = nx * ny;
+      j["patterns"] = {{"SLS", counts[0]}, {"LSL", counts[1]}, {"none", counts[2]}, {"multi-band", counts[3]}};
+      j["out"] = o->output;
+      j["csv"] = o->csv.empty() ? Json(nullptr) : Json(o->csv);
+      auto& grid = j["points"] = Json::array();
+      for (const auto& q : points) grid.push_back({{"x", q.x}, {"y", q.y}, {"I_inf", q.index}, {"pattern", q.pattern}});
+      print_json(j);
+      return;
+    }
     std::cout << "phase diagram: " << nx * ny << " predictions: SLS " << counts[0] << ", LSL "
               << counts[1] << ", none " << counts[2] << ", multi-band " << counts[3] << " -> "
               << o->output << "\n";

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "dem/tumbler/run.hpp"
 
 namespace app {
@@ -60,12 +61,45 @@ void print_summary(const dem::RunSummary& s, const dem::RunOptions& o) {
     std::printf("pattern              still transient (|change| %.4f >= 2 x fluctuation %.4f): no pattern yet\n",
                 std::fabs(s.settled.change), s.settled.fluctuation);
 }
+Json summary_json(const dem::RunSummary& s, const dem::RunOptions& o) {
+  Json j;
+  j["output"] = o.output;
+  j["completed"] = s.completed;
+  if (!s.completed) return j;  // stopped by --stop-after: resume with --resume
+  j["particles"] = {{"small", s.small}, {"large", s.large}, {"wall", s.wall}};
+  j["simulated_s"] = s.simulated;
+  j["particle_steps_per_second"] = s.particle_steps_per_second;
+  j["achieved_fill"] = s.achieved_fill;
+  j["angle_of_repose_deg"] = s.angle_of_repose;
+  j["flowing_layer_m"] = s.flowing_layer;
+  j["surface_speed_m_s"] = s.surface_speed;
+  j["wall_corotation"] = s.corotation;
+  j["bed_corotation"] = s.bed_corotation;
+  j["slipping"] = s.slipping;
+  j["slumping"] = s.slumping;
+  j["passes"] = {{"all", s.passes}, {"drift_early", s.early_passes}, {"drift_late", s.late_passes}};
+  j["trajectory_starts"] = s.trajectories;
+  j["radially_segregated"] = s.radially_segregated;
+  j["energy_residual_max"] = s.energy_residual_max;  // null when the budget is not tracked
+  j["energy_tolerance"] = s.energy_tolerance;
+  j["max_overlap"] = s.max_overlap;
+  const auto& t = s.settled;
+  j["settled"] = {{"settled", t.settled},         {"long_enough", t.long_enough}, {"window_s", t.window},
+                  {"change", t.change},           {"fluctuation", t.fluctuation}, {"thirds_spread", t.thirds_spread},
+                  {"I_inf", t.i_inf},             {"I_inf_error", t.i_inf_error}};
+  j["pattern"] = s.pattern;
+  auto& so_far = j["index_so_far"] = Json::array();
+  for (const auto& [time, index] : s.index_so_far) so_far.push_back({{"t_s", time}, {"I", index}});
+  j["pictures_error"] = s.pictures_error.empty() ? Json(nullptr) : Json(s.pictures_error);
+  return j;
+}
 }  // namespace
 
 void add_run_command(CLI::App& root) {
   auto o = std::make_shared<dem::RunOptions>();
   auto no_pictures = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
+  auto json = std::make_shared<bool>(false);
   auto* cmd = root.add_subcommand("run", "Run a tumbler case (DEM)");
   cmd->add_option("case", o->case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->output, "output HDF5 file (default: <case name>.h5 here)");
@@ -79,6 +113,7 @@ void add_run_command(CLI::App& root) {
   cmd->add_flag("--until-settled", o->until_settled, "end the run as soon as the settled test passes (checked every 5 s from t = 100 s)");
   cmd->add_flag("--no-pictures", *no_pictures, "skip the PNG pictures");
   cmd->add_flag("--quiet", *quiet, "no progress line");
+  cmd->add_flag("--json", *json, "print the summary as JSON on stdout (the run's log goes to stderr)");
   cmd->add_option("--progress-every", o->progress_seconds, "wall seconds between progress lines")
       ->check(CLI::Range(0.0, 86400.0))->capture_default_str();
   cmd->add_option("--set", o->overrides,
@@ -87,7 +122,7 @@ void add_run_command(CLI::App& root) {
   auto threads = std::make_shared<int>(0);
   cmd->add_option("--threads", *threads, "OpenMP threads (the same as --set run.threads=N; changes no bit)")
       ->check(CLI::Range(1, 256));
-  cmd->callback([o, no_pictures, quiet, threads, stop_after] {
+  cmd->callback([o, no_pictures, quiet, json, threads, stop_after] {
     if (*threads > 0) o->overrides.push_back("run.threads=" + std::to_string(*threads));
     if (stop_after->count() > 0 && !(o->stop_after_wall_seconds > 0 && std::isfinite(o->stop_after_wall_seconds)))
       throw std::invalid_argument("--stop-after = " + std::to_string(o->stop_after_wall_seconds) +
@@ -96,8 +131,9 @@ void add_run_command(CLI::App& root) {
     o->pictures = !*no_pictures;
     o->progress = !*quiet;
     std::cout << std::unitbuf;  // a killed run keeps every line it wrote (logs are read by scripts)
-    const auto s = dem::run_case(*o, std::cout);
-    if (s.completed) print_summary(s, *o);
+    const auto s = dem::run_case(*o, *json ? std::cerr : std::cout);
+    if (*json) print_json(summary_json(s, *o));
+    else if (s.completed) print_summary(s, *o);
   });
 }
 

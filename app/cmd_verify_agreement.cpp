@@ -31,15 +31,15 @@ void add_verify_agreement(CLI::App& verify_cmd) {
                                                      "(--quick: pipeline on tiny scenes; --runs DIR: study table)");
   auto* quick = cmd->add_flag("--quick", o->quick, "run the pipeline's quick mode on --cases and check its outputs");
   cmd->add_option("--cases", o->cases, "tiny case files for --quick (two or more)")->check(CLI::ExistingFile)->needs(quick);
-  cmd->add_option("--out", o->out, "output directory for --quick")->capture_default_str();
+  cmd->add_option("--out-dir", o->out, "output folder for --quick")->capture_default_str();
   auto* runs = cmd->add_option("--runs", o->runs, "directory of finished run files (*.h5), e.g. out/study")
                    ->check(CLI::ExistingDirectory)->excludes(quick);
   cmd->add_option("--settings", o->settings, "prediction settings (default docs/agreement-settings.toml)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--output", o->output, "--runs: also write the table to this markdown file")->needs(runs);
+  cmd->add_option("--out", o->output, "--runs: also write the table to this markdown file")->needs(runs);
   cmd->add_option("--csv", o->csv, "--runs: also write one row per run and window to this CSV file "
                                     "(docs/data/agreement-runs.csv)")->needs(runs);
-  cmd->add_flag("--force", o->force, "replace an existing --output or --csv this command wrote");
+  cmd->add_flag("--force", o->force, "replace an existing --out or --csv this command wrote");
   cmd->callback([o] {
     if (!o->quick && o->runs.empty())
       throw std::invalid_argument("verify agreement: give --quick (with --cases) or --runs DIR");

@@ -3,7 +3,7 @@
 # The throughput driver of `tumbler bench` (named scenes, time split, memory per particle).
 add_library(bench_throughput src/throughput.cpp src/bench_options.cpp)
 target_include_directories(bench_throughput PUBLIC include)
-target_link_libraries(bench_throughput PUBLIC dem_peers PRIVATE tumbler_warnings)
+target_link_libraries(bench_throughput PUBLIC dem_peers PRIVATE nlohmann_json::nlohmann_json tumbler_warnings)
 
 # The sanitizer preset builds only what the fast tier runs: the driver, not the benchmarks.
 if(TUMBLER_FAST_TIER_ONLY)

@@ -35,7 +35,6 @@ dem_layer(io
   io/src/pictures.cpp
   io/src/plots.cpp
   io/src/outputs.cpp
-  io/src/run_file_vocabulary.cpp
 )
 target_link_libraries(dem_io PUBLIC dem_engine h5 PRIVATE PNG::PNG ZLIB::ZLIB)  # zlib: the PNG chunk CRC
 
@@ -72,7 +71,7 @@ dem_layer(peers
   peers/src/shared_scene.cpp
   peers/src/compare_lammps.cpp
 )
-target_link_libraries(dem_peers PUBLIC dem_tumbler)
+target_link_libraries(dem_peers PUBLIC dem_tumbler PRIVATE nlohmann_json::nlohmann_json)
 
 # Everything above, for the tests.
 add_library(dem INTERFACE)

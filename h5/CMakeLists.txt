@@ -1,5 +1,5 @@
 # The one HDF5 layer of the project (dem/io's run files, reduced/'s inputs and outputs).
-add_library(h5 src/h5.cpp)
+add_library(h5 src/h5.cpp src/vocabulary.cpp)
 target_include_directories(h5 PUBLIC include)
 if(TARGET HDF5::HDF5)
   target_link_libraries(h5 PUBLIC HDF5::HDF5)

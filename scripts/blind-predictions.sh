@@ -51,7 +51,7 @@ for csv in "$dir"/*_drift_early.csv; do
     --cells 200 --rtol 1e-6 --atol 1e-9 --json)
   pattern=$(sed -n 's/.*"pattern": *"\([^"]*\)".*/\1/p' <<<"$json")
   iinf=$(sed -n 's/.*"I_inf": *\([-0-9.eE+]*\).*/\1/p' <<<"$json")
-  thalf=$(sed -n 's/.*"t_half": *\([-0-9.eE+]*\|null\).*/\1/p' <<<"$json")
+  thalf=$(sed -n 's/.*"t_half_s": *\([-0-9.eE+]*\|null\).*/\1/p' <<<"$json")
   echo "| $run | $(date -u +%FT%TZ) | $t | $radius | $fill | $passes | $pattern | $iinf | $thalf | $(git rev-parse --short HEAD) |" >> "$record"
   echo "recorded $run: $pattern I_inf = $iinf"
 done

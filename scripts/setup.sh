@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libsundials-dev libgsl-dev libhdf5-dev hdf5-tools
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
-  libtomlplusplus-dev libcli11-dev libpng-dev zlib1g-dev gnuplot-nox xz-utils
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libpng-dev zlib1g-dev gnuplot-nox xz-utils
   python3-h5py python3-numpy python3-matplotlib  # python/tumbler_io.py, for /usr/bin/python3
 )
 # Optional: the peer codes for the side-by-side benchmarks (`--peers`); clang and libFuzzer for

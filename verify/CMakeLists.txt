@@ -11,6 +11,6 @@ add_library(verify
   src/contact/convergence.cpp
 )
 target_include_directories(verify PUBLIC include)
-target_link_libraries(verify PUBLIC dem_engine PRIVATE tumbler_warnings)
+target_link_libraries(verify PUBLIC dem_engine PRIVATE nlohmann_json::nlohmann_json tumbler_warnings)
 # The reduced model's cases are listed in their own file, kept by that part.
 include(reduced.cmake)

@@ -17,6 +17,8 @@
 #include <string>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "dem/analysis/analysis.hpp"
 #include "dem/tumbler/case.hpp"
 #include "dem/engine/cell_list.hpp"
@@ -420,40 +422,35 @@ void print_bench(std::ostream& out, const BenchResult& r) {
 
 void print_bench_json(std::ostream& out, const BenchResult& r) {
   const auto& m = r.median;
-  auto esc = [](const std::string& s) {
-    std::string e;
-    for (char ch : s) {
-      if (ch == '"' || ch == '\\') e += '\\';
-      e += ch;
-    }
-    return e;
-  };
-  char line[1024];
   const auto& b = build_info();
-  out << "{\n  \"scene\": \"" << esc(r.options.scene) << "\",\n  \"description\": \"" << esc(r.description)
-      << "\",\n  \"build\": {\"revision\": \"" << esc(b.git_revision) << "\", \"type\": \"" << esc(b.build_type)
-      << "\", \"compiler\": \"" << esc(b.compiler) << "\", \"flags\": \"" << esc(b.compiler_flags) << "\"},\n";
-  std::snprintf(line, sizeof line,
-                "  \"particles\": %zu, \"fixed\": %zu, \"active_fixed\": %zu, \"contacts\": %zu, \"neighbour_pairs\": %zu,\n"
-                "  \"lane_pairs\": [%zu, %zu], \"lane_near\": [%zu, %zu], \"lane_contacts\": [%zu, %zu],\n"
-                "  \"steps\": %llu, \"repeat\": %d, \"threads\": %d, \"energy_tracking\": %s, \"analysis_every\": %llu,\n"
-                "  \"particle_steps_per_second\": %.6g, \"ns_per_particle_step_per_thread\": %.6g,\n"
-                "  \"memory_bytes_per_particle\": {\"counted\": %.1f, \"rss_growth\": %.1f},\n"
-                "  \"split_seconds\": {\"total\": %.6g, \"contacts\": %.6g, \"neighbour_search\": %.6g, \"walls\": %.6g, "
-                "\"integration\": %.6g, \"waiting\": %.6g, \"analysis\": %.6g},\n  \"rebuilds\": %llu, \"near_builds\": %llu,\n  \"repeats\": [",
-                r.particles, r.fixed, r.active_fixed, r.contacts, r.neighbour_pairs, r.lane_pairs[0],
-                r.lane_pairs[1], r.lane_near[0], r.lane_near[1], r.lane_contacts[0], r.lane_contacts[1],
-                static_cast<unsigned long long>(r.options.steps), r.options.repeat, r.options.threads,
-                r.options.energy ? "true" : "false", static_cast<unsigned long long>(r.options.analysis_every),
-                m.particle_steps_per_second, r.ns_per_particle_step_per_thread, r.array_bytes_per_particle,
-                r.rss_bytes_per_particle, m.seconds, m.forces, m.rebuild, m.walls, m.integrate, m.wait, m.analysis,
-                static_cast<unsigned long long>(m.rebuilds), static_cast<unsigned long long>(m.near_builds));
-  out << line;
-  for (std::size_t k = 0; k < r.repeats.size(); ++k) {
-    std::snprintf(line, sizeof line, "%s%.6g", k ? ", " : "", r.repeats[k].particle_steps_per_second);
-    out << line;
-  }
-  out << "]\n}\n";
+  nlohmann::ordered_json j;
+  j["scene"] = r.options.scene;
+  j["description"] = r.description;
+  j["build"] = {{"revision", b.git_revision}, {"type", b.build_type}, {"compiler", b.compiler}, {"flags", b.compiler_flags}};
+  j["particles"] = r.particles;
+  j["fixed"] = r.fixed;
+  j["active_fixed"] = r.active_fixed;
+  j["contacts"] = r.contacts;
+  j["neighbour_pairs"] = r.neighbour_pairs;
+  j["lane_pairs"] = r.lane_pairs;
+  j["lane_near"] = r.lane_near;
+  j["lane_contacts"] = r.lane_contacts;
+  j["steps"] = r.options.steps;
+  j["repeat"] = r.options.repeat;
+  j["threads"] = r.options.threads;
+  j["energy_tracking"] = r.options.energy;
+  j["analysis_every"] = r.options.analysis_every;
+  j["particle_steps_per_second"] = m.particle_steps_per_second;
+  j["ns_per_particle_step_per_thread"] = r.ns_per_particle_step_per_thread;
+  j["memory_bytes_per_particle"] = {{"counted", r.array_bytes_per_particle}, {"rss_growth", r.rss_bytes_per_particle}};
+  j["split_s"] = {{"total", m.seconds},   {"contacts", m.forces}, {"neighbour_search", m.rebuild},
+                  {"walls", m.walls},     {"integration", m.integrate}, {"waiting", m.wait},
+                  {"analysis", m.analysis}};
+  j["rebuilds"] = m.rebuilds;
+  j["near_builds"] = m.near_builds;
+  auto& repeats = j["repeats"] = nlohmann::ordered_json::array();
+  for (const auto& rep : r.repeats) repeats.push_back(rep.particle_steps_per_second);
+  out << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
 }
 
 }  // namespace dem

@@ -85,15 +85,14 @@ void write_attribute(hid_t obj, const std::string& name, const AttributeValue& v
                               H5P_DEFAULT), what), H5Aclose);
     check(H5Awrite(a.get(), H5T_NATIVE_INT64, i), what);
   } else {
-    const auto& s = std::get<std::string>(value);
+    // Variable-length UTF-8: what h5py reads as str and other tools expect of text.
+    const char* text = std::get<std::string>(value).c_str();
     Handle type(check(H5Tcopy(H5T_C_S1), what), H5Tclose);
-    check(H5Tset_size(type.get(), std::max<std::size_t>(s.size(), 1)), what);
-    check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), what);
+    check(H5Tset_size(type.get(), H5T_VARIABLE), what);
     check(H5Tset_cset(type.get(), H5T_CSET_UTF8), what);
     Handle a(check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
                               H5P_DEFAULT), what), H5Aclose);
-    const std::string padded = s.empty() ? std::string(1, '\0') : s;
-    check(H5Awrite(a.get(), type.get(), padded.data()), what);
+    check(H5Awrite(a.get(), type.get(), &text), what);
   }
 }
 
@@ -117,6 +116,7 @@ AttributeValue read_attribute(hid_t obj, const std::string& name) {
         char* s = nullptr;
         Handle mem(check(H5Tcopy(H5T_C_S1), what), H5Tclose);
         check(H5Tset_size(mem.get(), H5T_VARIABLE), what);
+        check(H5Tset_cset(mem.get(), H5Tget_cset(type.get())), what);  // HDF5 converts no ASCII <-> UTF-8
         check(H5Aread(a.get(), mem.get(), &s), what);
         std::string out = s ? s : "";
         H5free_memory(s);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdint>
 #include <exception>
+#include <stdexcept>
 
 #include "dem/io/run_file.hpp"
 #include "reduced/drift_table.hpp"
@@ -44,6 +45,7 @@ WindowPrediction predict_window(const DemResult& dem, const std::string& group, 
     w.se_large = dem::read_dataset(f, "/" + group + "/se_dx_large_m");
     w.n_small = dem::read_dataset(f, "/" + group + "/n_small");
     w.n_large = dem::read_dataset(f, "/" + group + "/n_large");
+    if (w.x.empty()) throw std::runtime_error("the table has no rows");  // written empty: no bin qualified
   } catch (const std::exception& e) {
     w.error = "no /" + group + " table" +
               (dem::has_attribute(f, "drift_windows") ? " (" + dem::read_attribute_string(f, "drift_windows") + ")"

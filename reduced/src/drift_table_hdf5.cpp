@@ -37,6 +37,9 @@ DriftTable read_drift_hdf5(const std::string& path, const std::string& name) {
   DriftTable t;
   t.origin = where;
   t.x_m = column(group, "x_m", where);
+  if (t.x_m.empty())  // a run file writes every drift group, empty when no bin qualified
+    throw std::invalid_argument(where + " is empty: no bin had enough passes of both species (its attribute "
+                                "`passes` counts the passes it saw)");
   t.mean_dx_small_m = column(group, "mean_dx_small_m", where);
   t.mean_dx_large_m = column(group, "mean_dx_large_m", where);
   t.var_dx_small_m2 = column(group, "var_dx_small_m2", where);

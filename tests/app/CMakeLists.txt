@@ -5,11 +5,11 @@ target_compile_definitions(app_agreement_test PRIVATE TUMBLER_SOURCE_DIR="${CMAK
 # The pipeline's quick mode on a tiny smooth scene (about 1 min on 2 cores), and the agreement
 # study's quick mode on a smooth and a rough tiny scene (about 2.5 min): CI-tier soft contact.
 tumbler_cli_test(pipeline_quick ARGS pipeline ${CMAKE_SOURCE_DIR}/tests/scene/cases/pipeline-smooth.toml
-  --quick --force --quiet --out ${CMAKE_BINARY_DIR}/test-output/pipeline-quick LABEL verify TIMEOUT 300)
+  --quick --force --quiet --out-dir ${CMAKE_BINARY_DIR}/test-output/pipeline-quick LABEL verify TIMEOUT 300)
 set_tests_properties(pipeline_quick PROPERTIES PASS_REGULAR_EXPRESSION "report: .*report.md")
 tumbler_cli_test(verify_agreement_quick ARGS verify agreement --quick
   --cases ${CMAKE_SOURCE_DIR}/tests/scene/cases/pipeline-smooth.toml ${CMAKE_SOURCE_DIR}/tests/scene/cases/pipeline-rough.toml
-  --out ${CMAKE_BINARY_DIR}/test-output/agreement-quick LABEL verify TIMEOUT 600)
+  --out-dir ${CMAKE_BINARY_DIR}/test-output/agreement-quick LABEL verify TIMEOUT 600)
 
 # `tumbler predict --drift RUN.h5` takes the bed from the run file (R = 2 cm here, not the 7 cm
 # default), refuses an option that contradicts it, and takes one with --override, saying so.
@@ -30,3 +30,10 @@ set_tests_properties(predict_override_says_what_it_overrode PROPERTIES FIXTURES_
 # `tumbler --version` prints the revision and the build flags.
 tumbler_cli_test(tumbler_version ARGS --version LABEL fast TIMEOUT 30)
 set_tests_properties(tumbler_version PROPERTIES PASS_REGULAR_EXPRESSION "^tumbler [^ ]+ \\([A-Za-z]+, [A-Za-z]+ [0-9.]+, .*-ffp-contract=")
+
+# Every --json output (geometry, collide, predict, phase, verify, bench, run, combine) is strict
+# JSON from nlohmann-json, and keys that name a time end in _s (tests/app/check_json.py).
+add_test(NAME json_outputs_are_strict
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/json_outputs.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/json_outputs)
+set_tests_properties(json_outputs_are_strict PROPERTIES LABELS fast TIMEOUT 300)

@@ -4,6 +4,9 @@
 #include <hdf5.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 #include <filesystem>
 
 #include "reduced/closure.hpp"
@@ -35,14 +38,28 @@ TEST(Output, PredictionFileReadsBack) {
   ASSERT_GE(file, 0);
   EXPECT_DOUBLE_EQ(read_attribute(file, "I_inf"), p.index_final);
   EXPECT_DOUBLE_EQ(read_attribute(file, "t_half_s"), p.t_half);
-  const hid_t set = H5Dopen2(file, "/profiles/c", H5P_DEFAULT);
-  const hid_t space = H5Dget_space(set);
-  hsize_t dims[2] = {0, 0};
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  EXPECT_EQ(dims[0], p.transient.times.size());
-  EXPECT_EQ(dims[1], 60u);
-  H5Sclose(space);
-  H5Dclose(set);
+  // The run files' layout: one profile group per sample, t = 0 first, the final state last.
+  H5G_info_t info{};
+  const hid_t prof = H5Gopen2(file, "/profiles", H5P_DEFAULT);
+  H5Gget_info(prof, &info);
+  const std::size_t groups = info.nlinks;
+  H5Gclose(prof);
+  EXPECT_EQ(groups, p.transient.times.size());
+  auto read_vector = [&](const std::string& name) {
+    const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+    const hid_t space = H5Dget_space(set);
+    std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Sclose(space);
+    H5Dclose(set);
+    return v;
+  };
+  char last[32];
+  std::snprintf(last, sizeof last, "/profiles/%06zu/c_large", groups - 1);
+  EXPECT_EQ(read_vector(last), p.transient.final_state);
+  EXPECT_EQ(read_vector("/profiles/000000/c_large"), std::vector<double>(60, 0.5));
+  EXPECT_EQ(read_vector("/series/segregation_index"), p.transient.index);
+  EXPECT_EQ(read_vector("/series/time"), p.transient.times);
   H5Fclose(file);
   std::filesystem::remove(path);
 }

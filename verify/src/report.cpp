@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <ostream>
 
+#include <nlohmann/json.hpp>
+
 namespace verify {
 
 void Report::add(std::string group, std::string quantity, double measured, double reference,
@@ -54,41 +56,17 @@ void Report::print_table(std::ostream& out) const {
       << " failed\n";
 }
 
-namespace {
-std::string json_escape(const std::string& s) {
-  std::string r;
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') r += '\\';
-    if (ch == '\n') { r += "\\n"; continue; }
-    r += ch;
-  }
-  return r;
-}
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-}  // namespace
-
 void Report::print_json(std::ostream& out) const {
-  out << "{\n  \"passed\": " << (checks_.size() - static_cast<size_t>(failures()))
-      << ",\n  \"failed\": " << failures() << ",\n  \"checks\": [\n";
-  for (size_t i = 0; i < checks_.size(); ++i) {
-    const auto& c = checks_[i];
-    out << "    {\"group\": \"" << json_escape(c.group) << "\", \"quantity\": \""
-        << json_escape(c.quantity) << "\", \"measured\": " << json_number(c.measured)
-        << ", \"reference\": " << json_number(c.reference) << ", \"error\": "
-        << json_number(c.error) << ", \"relative\": " << (c.relative ? "true" : "false")
-        << ", \"tolerance\": " << json_number(c.tolerance) << ", \"pass\": "
-        << (c.passed() ? "true" : "false") << ", \"source\": \"" << json_escape(c.source)
-        << "\"}" << (i + 1 < checks_.size() ? "," : "") << "\n";
-  }
-  out << "  ],\n  \"notes\": [";
-  for (size_t i = 0; i < notes_.size(); ++i)
-    out << (i ? ", " : "") << "\"" << json_escape(notes_[i]) << "\"";
-  out << "]\n}\n";
+  nlohmann::ordered_json j;
+  j["passed"] = checks_.size() - static_cast<size_t>(failures());
+  j["failed"] = failures();
+  auto& checks = j["checks"] = nlohmann::ordered_json::array();
+  for (const auto& c : checks_)
+    checks.push_back({{"group", c.group},         {"quantity", c.quantity}, {"measured", c.measured},
+                      {"reference", c.reference}, {"error", c.error},       {"relative", c.relative},
+                      {"tolerance", c.tolerance}, {"pass", c.passed()},     {"source", c.source}});
+  j["notes"] = notes_;
+  out << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
 }
 
 }  // namespace verify

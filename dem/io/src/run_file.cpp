@@ -4,7 +4,7 @@
 // profile groups are built under a temporary name and moved into place last, so a kill inside a
 // write leaves no half group with a real name.
 #include "dem/io/run_file.hpp"
-#include "dem/io/run_file_vocabulary.hpp"
+#include "h5/vocabulary.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -155,18 +155,6 @@ void RunFile::set_attribute(const std::string& name, const AttributeValue& value
   h5::write_attribute(file_, name, value);
 }
 
-namespace {
-// The dataset's `units` and `description` attributes, from the run file's vocabulary; a name the
-// vocabulary lacks gets none (tests/python/every_dataset_described.py fails on it).
-void describe(hid_t group, const std::string& group_name, const std::string& name) {
-  const DatasetMeaning m = dataset_meaning(group_name, name);
-  if (m.units.empty()) return;
-  Handle d(check(H5Dopen2(group, name.c_str(), H5P_DEFAULT), "cannot open dataset " + name), H5Dclose);
-  h5::write_attribute(d.get(), "units", m.units);
-  h5::write_attribute(d.get(), "description", m.description);
-}
-}  // namespace
-
 void RunFile::write_snapshot(std::uint64_t step, double time, const Particles& p,
                              const ParticleFilter& keep) {
   if (file_ < 0) throw RunFileError("run file " + path_ + " is already finished");
@@ -188,7 +176,7 @@ void RunFile::write_snapshot(std::uint64_t step, double time, const Particles& p
         {"x", &p.x},   {"y", &p.y},   {"z", &p.z},   {"vx", &p.vx},         {"vy", &p.vy},
         {"vz", &p.vz}, {"wx", &p.wx}, {"wy", &p.wy}, {"wz", &p.wz}, {"radius", &p.radius}};
     for (const auto& [name, a] : arrays) h5::write_fixed(g.get(), name, pick(*a));
-    for (const auto& [name, a] : arrays) describe(g.get(), "snapshots", name);
+    for (const auto& [name, a] : arrays) h5::describe(g.get(), "snapshots", name);
     std::vector<std::int32_t> species(idx.size());
     std::vector<std::int64_t> index(idx.size());
     for (std::size_t k = 0; k < idx.size(); ++k) {
@@ -197,8 +185,8 @@ void RunFile::write_snapshot(std::uint64_t step, double time, const Particles& p
     }
     h5::write_fixed(g.get(), "species", species);
     h5::write_fixed(g.get(), "index", index);
-    describe(g.get(), "snapshots", "species");
-    describe(g.get(), "snapshots", "index");
+    h5::describe(g.get(), "snapshots", "species");
+    h5::describe(g.get(), "snapshots", "index");
     h5::write_attribute(g.get(), "step", static_cast<std::int64_t>(step));
     h5::write_attribute(g.get(), "time", time);
   }
@@ -225,7 +213,7 @@ void RunFile::write_profile(double time, const std::vector<double>& x,
     h5::write_fixed(g.get(), "x", x);
     h5::write_fixed(g.get(), "c_small", c_small);
     h5::write_fixed(g.get(), "c_large", c_large);
-    for (const char* n : {"x", "c_small", "c_large"}) describe(g.get(), "profiles", n);
+    for (const char* n : {"x", "c_small", "c_large"}) h5::describe(g.get(), "profiles", n);
     h5::write_attribute(g.get(), "time", time);
   }
   const std::string name = numbered(profiles_);
@@ -236,7 +224,7 @@ void RunFile::write_profile(double time, const std::vector<double>& x,
   flush();
 }
 
-void RunFile::write_table(const std::string& group, const Columns& columns) {
+void RunFile::write_table(const std::string& group, const Columns& columns, const Attributes& group_attributes) {
   if (file_ < 0) throw RunFileError("run file " + path_ + " is already finished");
   if (group.empty() || group.find('/') != std::string::npos || group == "snapshots" ||
       group == "profiles")
@@ -252,8 +240,9 @@ void RunFile::write_table(const std::string& group, const Columns& columns) {
                                       : h5::create_group(file_, group);
   for (const auto& [name, col] : columns) {
     h5::write_replaceable(g.get(), name, col);
-    describe(g.get(), group, name);
+    h5::describe(g.get(), group, name);
   }
+  for (const auto& [name, value] : group_attributes) h5::write_attribute(g.get(), name, value);
   flush();
 }
 

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "dem/peers/lammps_data.hpp"
 #include "dem/peers/shared_scene.hpp"
 #include "dem/tumbler/case.hpp"
@@ -220,15 +222,6 @@ Display display(const std::string& unit) {
   if (unit == "m") return {1e3, "mm"};
   return {1.0, unit.c_str()};
 }
-std::string esc(const std::string& s) {
-  std::string e;
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') e += '\\';
-    e += ch;
-  }
-  return e;
-}
-std::string jnum(double v) { return std::isfinite(v) ? num(v) : "null"; }
 }  // namespace
 
 void print_compare_lammps(std::ostream& out, const CompareLammpsResult& r) {
@@ -274,36 +267,34 @@ void print_compare_lammps(std::ostream& out, const CompareLammpsResult& r) {
 }
 
 void print_compare_lammps_json(std::ostream& out, const CompareLammpsResult& r) {
+  using json = nlohmann::ordered_json;
   const auto& o = r.options;
-  out << "{\n  \"duration_s\": " << jnum(o.duration) << ", \"every_s\": " << jnum(o.every) << ", \"dt_s\": " << jnum(r.dt)
-      << ",\n  \"window_s\": [" << jnum(o.window_start) << ", " << jnum(window_end(o)) << "], \"blocks\": " << o.blocks
-      << ",\n  \"ours\": \"" << esc(r.ours.description) << "\",\n  \"lammps\": \"" << esc(r.lammps.description)
-      << "\",\n  \"summary\": [\n";
-  for (std::size_t i = 0; i < r.rows.size(); ++i) {
-    const auto& row = r.rows[i];
-    auto bm = [](const BlockMean& b) {
-      return "{\"mean\": " + jnum(b.mean) + ", \"se\": " + jnum(b.se) + ", \"samples\": " + std::to_string(b.samples) +
-             ", \"skipped\": " + std::to_string(b.skipped) + "}";
-    };
-    out << "    {\"observable\": \"" << row.key << "\", \"unit\": \"" << row.unit << "\", \"ours\": " << bm(row.ours)
-        << ", \"lammps\": " << bm(row.lammps) << ", \"difference\": " << jnum(row.difference)
-        << ", \"difference_in_se\": " << jnum(row.difference_in_se) << "}" << (i + 1 < r.rows.size() ? "," : "") << "\n";
-  }
-  out << "  ],\n  \"series\": {\"t_s\": [";
-  for (std::size_t k = 0; k < r.ours.t.size(); ++k) out << (k ? ", " : "") << jnum(r.ours.t[k]);
-  out << "]";
+  json j;
+  j["duration_s"] = o.duration;
+  j["every_s"] = o.every;
+  j["dt_s"] = r.dt;
+  j["window_s"] = {o.window_start, window_end(o)};
+  j["blocks"] = o.blocks;
+  j["ours"] = r.ours.description;
+  j["lammps"] = r.lammps.description;
+  auto block = [](const BlockMean& b) {
+    return json{{"mean", b.mean}, {"se", b.se}, {"samples", b.samples}, {"skipped", b.skipped}};
+  };
+  auto& summary = j["summary"] = json::array();
+  for (const auto& row : r.rows)
+    summary.push_back({{"observable", row.key}, {"unit", row.unit}, {"ours", block(row.ours)},
+                       {"lammps", block(row.lammps)}, {"difference", row.difference},
+                       {"difference_in_se", row.difference_in_se}});
+  auto& series = j["series"];
+  series["t_s"] = r.ours.t;
   for (const auto* s : {&r.ours, &r.lammps}) {
-    out << ",\n    \"" << (s == &r.ours ? "ours" : "lammps") << "\": {";
-    bool firstkey = true;
+    json& side = series[s == &r.ours ? "ours" : "lammps"];
     for (const auto& info : observable_list()) {
-      out << (firstkey ? "" : ", ") << "\"" << info.key << "\": [";
-      firstkey = false;
-      for (std::size_t k = 0; k < s->obs.size(); ++k) out << (k ? ", " : "") << jnum(s->obs[k].*info.member);
-      out << "]";
+      json& values = side[info.key] = json::array();
+      for (const auto& obs : s->obs) values.push_back(obs.*info.member);
     }
-    out << "}";
   }
-  out << "\n  }\n}\n";
+  out << j.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
 }
 
 }  // namespace dem

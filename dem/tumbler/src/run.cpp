@@ -563,6 +563,18 @@ bool CaseRun::rotate() {
   // a re-sort (Simulation::resorts) they take the same permutation.
   std::vector<std::uint32_t> ids_seen = S.ids();
   std::uint64_t resorts_seen = S.resorts();
+  const auto write_profile = [&](std::uint64_t k) {
+    const auto prof = axial_profile(S.particles(), planes_);
+    file_->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
+  };
+  const auto write_snapshot = [&](std::uint64_t k) {  // in original-id order: the snapshots keep their layout
+    file_->write_snapshot(S.steps(), tk(k), S.resorts() ? S.particles_by_id() : S.particles(), free_particles_only());
+  };
+  // The state the rotation starts from, at t = 0 (kept, not written twice, by a resume at t = 0).
+  if (start_step_ == 0) {
+    if (file_->profile_count() == 0) write_profile(0);
+    if (file_->snapshot_count() == 0) write_snapshot(0);
+  }
   for (std::uint64_t k = start_step_; k < total_;) {
     const std::uint64_t next = next_due(k);
     try {
@@ -597,13 +609,9 @@ bool CaseRun::rotate() {
         sample(k);
       }
     }
-    if (k % k_profile == 0) {
-      const auto prof = axial_profile(S.particles(), planes_);
-      file_->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
-    }
-    if (k % k_snap == 0)  // in original-id order: the snapshots keep their layout
-      file_->write_snapshot(S.steps(), tk(k), S.resorts() ? S.particles_by_id() : S.particles(),
-                            free_particles_only());
+    // The final state is stored too, also off the intervals' grid (an --until-settled end).
+    if (k % k_profile == 0 || k == total_) write_profile(k);
+    if (k % k_snap == 0 || k == total_) write_snapshot(k);
     const auto now = Clock::now();
     if (o_.progress && std::chrono::duration<double>(now - last_progress).count() >= o_.progress_seconds) {
       const double el = std::chrono::duration<double>(now - wall0_).count();
@@ -723,16 +731,17 @@ void CaseRun::write_outputs(const std::vector<double>& t) {
                           {"energy_residual_max", sum_.energy_residual_max}};
   for (const auto& [k, v] : result) file_->set_attribute(k, v);
   // The drift table in the reduced model's format: /drift in the run file and a CSV beside it.
+  // Every group the summary names is there, empty with passes = 0 when nothing qualified.
   const DriftColumns drift = tracker_.table();
-  if (!drift.x_m.empty()) {
-    file_->write_table("drift", drift_columns(drift));
-    write_drift_csv(base_of(o_.output) + "_drift.csv", drift);
-  }
   sum_.passes = tracker_.passes();
+  file_->write_table("drift", drift_columns(drift), {{"passes", static_cast<std::int64_t>(sum_.passes)}});
+  if (!drift.x_m.empty()) write_drift_csv(base_of(o_.output) + "_drift.csv", drift);
   // The drift windows (docs/tumbler-scene.md, "Drift windows"): /drift_early, /drift_late and
   // <run>_drift_early.csv, <run>_drift_late.csv, with the window bounds as root attributes.
   if (!tracker_.windows_recorded()) {
     file_->set_attribute("drift_windows", std::string("not recorded: resumed from a checkpoint that predates them"));
+    for (const char* name : {"drift_early", "drift_late"})
+      file_->write_table(name, drift_columns({}), {{"passes", std::int64_t(0)}});
     log_ << "drift windows not recorded (resumed from a checkpoint that predates them)\n";
   } else {
     for (std::size_t w = 0; w < tracker_.windows().size(); ++w) {
@@ -743,23 +752,23 @@ void CaseRun::write_outputs(const std::vector<double>& t) {
       const DriftColumns d = tracker_.window_table(w);
       if (w == 0) sum_.early_passes = tracker_.window_passes(w);
       else sum_.late_passes = tracker_.window_passes(w);
-      if (d.x_m.empty()) continue;
-      file_->write_table(win.name, drift_columns(d));
-      write_drift_csv(base_of(o_.output) + "_" + win.name + ".csv", d);
+      file_->write_table(win.name, drift_columns(d), {{"passes", static_cast<std::int64_t>(tracker_.window_passes(w))}});
+      if (!d.x_m.empty()) write_drift_csv(base_of(o_.output) + "_" + win.name + ".csv", d);
     }
   }
   // Averaged trajectories: /trajectories, /trajectory_starts and the two views.
   std::vector<AveragedTrajectory> trajectories;
+  if (traj_.recorded()) trajectories = traj_.result();
+  for (const auto& a : trajectories) sum_.trajectories += static_cast<std::uint64_t>(a.started);
+  const Attributes started{{"started", static_cast<std::int64_t>(sum_.trajectories)}};
+  file_->write_table("trajectories", trajectory_curves(trajectories), started);
+  file_->write_table("trajectory_starts", trajectory_starts(trajectories), started);
   if (traj_.recorded()) {
-    trajectories = traj_.result();
-    file_->write_table("trajectories", trajectory_curves(trajectories));
-    file_->write_table("trajectory_starts", trajectory_starts(trajectories));
     file_->set_attribute("trajectory_depth_m", traj_settings_.depth);
     file_->set_attribute("trajectory_start_radius_m", traj_settings_.radius);
     file_->set_attribute("trajectory_start_from_s", traj_settings_.from);
     file_->set_attribute("trajectory_start_to_s", traj_settings_.to);
     file_->set_attribute("trajectory_follow_s", traj_settings_.follow);
-    for (const auto& a : trajectories) sum_.trajectories += static_cast<std::uint64_t>(a.started);
   }
   if (!(o_.pictures && c_.pictures)) return;
   // The pictures only show what the file holds: a picture that cannot be drawn (gnuplot missing,

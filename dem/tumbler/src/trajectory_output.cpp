@@ -14,9 +14,7 @@ std::string curve_name(const AveragedTrajectory& a) {
 }  // namespace
 
 Columns trajectory_curves(const std::vector<AveragedTrajectory>& t) {
-  Columns c;
-  if (t.empty()) return c;
-  c["tau_s"] = t.front().tau;
+  Columns c{{"tau_s", t.empty() ? std::vector<double>{} : t.front().tau}};  // no starts: an empty table
   for (const auto& a : t) {
     const std::string n = curve_name(a);
     c[n + "_dx_m"] = a.dx;
@@ -28,7 +26,10 @@ Columns trajectory_curves(const std::vector<AveragedTrajectory>& t) {
 }
 
 Columns trajectory_starts(const std::vector<AveragedTrajectory>& t) {
-  Columns c;
+  Columns c;  // every column, also for no starts (an empty table)
+  for (const char* n : {"point", "species", "x0_m", "y0_m", "z0_m", "started", "ended", "end_tau_s", "end_dx_m", "end_dy_m",
+                        "end_dz_m", "end_dx_se_m"})
+    c[n];
   for (const auto& a : t) {
     c["point"].push_back(a.point);
     c["species"].push_back(a.species);

@@ -60,8 +60,9 @@ class RunFile {
   // /series/<name>, each replacing its previous content; must hold `time` and
   // `segregation_index`, all of one length.
   void write_series(const Columns& series);
-  // /<group>/<name> for a generic table of equal-length columns (e.g. /drift), replacing.
-  void write_table(const std::string& group, const Columns& columns);
+  // /<group>/<name> for a generic table of equal-length columns (e.g. /drift), replacing; the
+  // group's attributes (e.g. the count behind an empty table) replace earlier ones of that name.
+  void write_table(const std::string& group, const Columns& columns, const Attributes& group_attributes = {});
   // Makes everything written so far durable on disk (call at checkpoints).
   void flush();
   // complete = 1, close, XDMF sidecar, then rename `<path>.partial` → `<path>`.

@@ -1,10 +1,12 @@
-#include "dem/io/run_file_vocabulary.hpp"
+#include "h5/vocabulary.hpp"
 
 #include <map>
 #include <regex>
 #include <utility>
 
-namespace dem {
+#include "h5/h5.hpp"
+
+namespace h5 {
 
 namespace {
 using Table = std::map<std::string, DatasetMeaning>;
@@ -41,9 +43,14 @@ const Table kSnapshot = {
     {"index", {"1", "the particle's slot in the simulation"}},
 };
 const Table kProfile = {
-    {"x", {"m", "position of the plane on the rotation axis"}},
+    {"x", {"m", "position of the plane on the rotation axis (a reduced-model prediction: the cell centre)"}},
     {"c_small", {"1", "share of the plane's intersection with the bed held by small particles"}},
     {"c_large", {"1", "share of the plane's intersection with the bed held by large particles"}},
+};
+const Table kSteady = {
+    {"x", {"m", "cell centre on the rotation axis"}},
+    {"c_small", {"1", "small-particle share of the analytic steady state (zero net flux)"}},
+    {"c_large", {"1", "large-particle share of the analytic steady state (zero net flux)"}},
 };
 const Table kDrift = {
     {"x_m", {"m", "entry position on the axis (bin centre)"}},
@@ -89,6 +96,7 @@ DatasetMeaning dataset_meaning(const std::string& group, const std::string& name
                    : group == "snapshots"         ? &kSnapshot
                    : group == "profiles"          ? &kProfile
                    : group == "trajectory_starts" ? &kStarts
+                   : group == "steady_analytic"   ? &kSteady
                    : group.rfind("drift", 0) == 0 ? &kDrift
                                                   : nullptr;
   if (group == "trajectories") return trajectory_curve(name);
@@ -97,4 +105,12 @@ DatasetMeaning dataset_meaning(const std::string& group, const std::string& name
   return it == t->end() ? DatasetMeaning{} : it->second;
 }
 
-}  // namespace dem
+void describe(hid_t group, const std::string& group_name, const std::string& name) {
+  const DatasetMeaning m = dataset_meaning(group_name, name);
+  if (m.units.empty()) return;
+  Handle d(check(H5Dopen2(group, name.c_str(), H5P_DEFAULT), "cannot open dataset " + name), H5Dclose);
+  write_attribute(d.get(), "units", m.units);
+  write_attribute(d.get(), "description", m.description);
+}
+
+}  // namespace h5
