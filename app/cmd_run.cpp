@@ -110,6 +110,9 @@ void add_run_command(CLI::App& root) {
   auto* stop_after = cmd->add_option("--stop-after", o->stop_after_wall_seconds,
                                      "stop after this many wall seconds, pouring and settling included (resumable "
                                      "once the run file exists)");
+  auto* extend = cmd->add_option("--extend", o->extend_seconds,
+                                 "continue the finished run in --out this many simulated seconds beyond its end, from "
+                                 "the final restart it kept (<out>.restart); the same bits as one longer run");
   cmd->add_flag("--until-settled", o->until_settled, "end the run as soon as the settled test passes (checked every 5 s from t = 100 s)");
   cmd->add_flag("--no-pictures", *no_pictures, "skip the PNG pictures");
   cmd->add_flag("--quiet", *quiet, "no progress line");
@@ -122,11 +125,14 @@ void add_run_command(CLI::App& root) {
   auto threads = std::make_shared<int>(0);
   cmd->add_option("--threads", *threads, "OpenMP threads (the same as --set run.threads=N; changes no bit)")
       ->check(CLI::Range(1, 256));
-  cmd->callback([o, no_pictures, quiet, json, threads, stop_after] {
+  cmd->callback([o, no_pictures, quiet, json, threads, stop_after, extend] {
     if (*threads > 0) o->overrides.push_back("run.threads=" + std::to_string(*threads));
     if (stop_after->count() > 0 && !(o->stop_after_wall_seconds > 0 && std::isfinite(o->stop_after_wall_seconds)))
       throw std::invalid_argument("--stop-after = " + std::to_string(o->stop_after_wall_seconds) +
                                   ": must be a finite number of wall seconds > 0");
+    if (extend->count() > 0 && !(o->extend_seconds > 0 && std::isfinite(o->extend_seconds)))
+      throw std::invalid_argument("--extend = " + std::to_string(o->extend_seconds) +
+                                  ": must be a finite number of simulated seconds > 0");
     if (o->output.empty()) o->output = std::filesystem::path(o->case_path).stem().string() + ".h5";
     o->pictures = !*no_pictures;
     o->progress = !*quiet;

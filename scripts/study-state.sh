@@ -45,7 +45,8 @@ save() {
     cp -p "$out/$name".* "$copy/$name"/ 2>/dev/null || true
     cp -p "$out/$name"_*.csv "$copy/$name"/ 2>/dev/null || true
     # Not the checkpoint being written, the one before the last, nor a lock left by a kill -9.
-    rm -f "$copy/$name/$name".h5.ckpt.tmp "$copy/$name/$name".h5.ckpt.prev "$copy/$name/$name".h5.lock
+    # Nor a finished run's final restart (--extend): the repository keeps what the docs need.
+    rm -f "$copy/$name/$name".h5.ckpt.tmp "$copy/$name/$name".h5.ckpt.prev "$copy/$name/$name".h5.lock "$copy/$name/$name".h5.restart
     n=$((n + 1))
   done
   [[ -n $pids ]] && kill -CONT $pids

@@ -23,6 +23,12 @@ foreach(stop 0.25 0.0001)
             ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml ${stop})
   set_tests_properties(scene_stop_after_${stop}_and_resume PROPERTIES LABELS verify TIMEOUT 900)
 endforeach()
+# `tumbler run --extend`: a finished run extended from its final restart equals one longer run
+# bit for bit (series, drift tables, trajectories, the final snapshot, the results).
+add_test(NAME scene_extend_matches_longer_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extend_matches_longer_run.sh $<TARGET_FILE:tumbler>
+          ${CMAKE_SOURCE_DIR}/cases/ci-smooth.toml ${CMAKE_CURRENT_BINARY_DIR}/extend)
+set_tests_properties(scene_extend_matches_longer_run PROPERTIES LABELS fast TIMEOUT 300)
 add_test(NAME scene_output_guards
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_guards.sh $<TARGET_FILE:tumbler>
           ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-settling.toml)

@@ -140,6 +140,7 @@ class CaseRun {
   // Stages.
   bool start_new();  // false: stopped (--stop-after) while pouring
   void resume_rotation();
+  void reopen_for_extension();
   SettlePoint resume_settling();
   bool settle_bed(const SettlePoint& from);  // false: stopped while settling
   void begin_rotation();
@@ -167,9 +168,9 @@ class CaseRun {
   std::ostream& log_;
   const Clock::time_point run_start_ = Clock::now();  // --stop-after counts from here, the settle included
   const bool tty_ = isatty(fileno(stderr)) != 0;      // progress rewritten in place, or one line each
-  const Case c_;
+  Case c_;  // as loaded; only its duration may change, on a resume or an extension (check_resumed_case)
   const RunCost cost_;  // worked out, and checked against the memory, before anything is allocated
-  const std::string ckpt_, settle_ckpt_;
+  const std::string ckpt_, settle_ckpt_, restart_;  // restart_: the finished run's final state (--extend)
   CheckpointIdentity id_;  // the checkpoints this run writes and accepts
   // The rotation's checkpoints: rotation time of the last one this process wrote (< 0: none),
   // and of the one it resumed from (< 0: it did not resume the rotation).
@@ -194,6 +195,7 @@ class CaseRun {
 
 CaseRun::CaseRun(const RunOptions& o, std::ostream& log)
     : o_(o), log_(log), c_(load_case(o.case_path, o.overrides)), cost_(checked_cost(c_)), ckpt_(o.output + ".ckpt"), settle_ckpt_(o.output + ".settle.ckpt"),
+      restart_(o.output + ".restart"),
       // Per-pass drift over the whole rotation, in 20 bins of entry x (docs/tumbler-scene.md).
       tracker_(0, -c_.radius, c_.radius, 20, PassCriterion::for_tumbler(c_.omega(), c_.radius)),
       // Averaged trajectories (paper Figs. 9, 10), observed with the tracker every k_drift steps.
@@ -210,7 +212,10 @@ RunSummary CaseRun::run() {
   lock_.emplace(o_.output);
   // A run killed while settling has only the settling checkpoint: --resume continues the settle.
   const bool resume_settle = o_.resume && !fs::exists(ckpt_) && fs::exists(settle_ckpt_);
-  if (o_.resume && !resume_settle) {
+  if (o_.extend_seconds > 0) {
+    reopen_for_extension();
+    resume_rotation();
+  } else if (o_.resume && !resume_settle) {
     resume_rotation();
   } else {
     SettlePoint settled_from;
@@ -240,11 +245,16 @@ void CaseRun::check_resumed_case() {
   Case started = parse_case(read_attribute_string(partial, "case_toml"), "the run's stored case");
   started.skin = c_.skin;
   started.threads = c_.threads;
+  // The duration may change: a resume runs to the longer of the case's and the run's (an
+  // interrupted extension continues to its end); an extension to the end it asks for.
+  const double stored_duration = started.duration;
+  started.duration = c_.duration;
+  if (o_.extend_seconds <= 0) c_.duration = std::max(c_.duration, stored_duration);
   if (!same_case(started, c_)) {
     const auto d = case_differences(started, c_);
     throw std::runtime_error("--resume: " + o_.case_path + " differs from the case this run was started with" +
                              (d.empty() ? std::string() : ": " + d.front().key + " = " + d.front().b + " here, " + d.front().a + " in the run") +
-                             " (only [contact] skin_mm and [run] threads may change)");
+                             " (only [contact] skin_mm, [run] threads and [run] duration_s may change)");
   }
   id_ = checkpoint_identity(c_, has_attribute(partial, "run_id") ? read_attribute_string(partial, "run_id") : "");
 }
@@ -289,6 +299,27 @@ void CaseRun::record_resume(const std::string& when) {
                                          (o_.until_settled ? ", --until-settled" : ""));
 }
 
+// --extend: the finished run becomes a partial one again, resumed from its final restart. In
+// this order, so that a kill at any point leaves a state --resume or --extend continues: the
+// restart is linked as the checkpoint, then the file renamed to .partial.
+void CaseRun::reopen_for_extension() {
+  if (o_.resume) throw std::runtime_error("--extend continues a finished run; --resume an unfinished one (not both)");
+  const std::string partial = o_.output + ".partial";
+  if (fs::exists(partial) && !fs::exists(o_.output))
+    throw std::runtime_error("--extend: " + partial + " is a run that has not finished; continue it with --resume");
+  if (!fs::exists(o_.output)) throw std::runtime_error("--extend: no finished run file " + o_.output);
+  if (!fs::exists(restart_))
+    throw std::runtime_error("--extend: no final restart " + restart_ +
+                             " beside the run file (runs finished before restarts were kept have none)");
+  const auto t = read_series(o_.output, "time");
+  const double t_end = t.empty() ? 0.0 : t.back();
+  c_.duration = t_end + o_.extend_seconds;
+  log_ << "extending " << o_.output << " from t = " << t_end << " s to " << c_.duration << " s of rotation\n";
+  fs::remove(ckpt_);
+  fs::create_hard_link(restart_, ckpt_);
+  fs::rename(o_.output, partial);  // RunFile::reopen marks it incomplete
+}
+
 void CaseRun::resume_rotation() {
   if (!fs::exists(ckpt_)) throw std::runtime_error("--resume: no checkpoint " + ckpt_ + " (the run never reached one; start it again)");
   check_resumed_case();
@@ -301,7 +332,9 @@ void CaseRun::resume_rotation() {
   const double t_rotation = static_cast<double>(sim_->steps() - st_.rotation_step0) * c_.dt();
   resumed_t_ = t_rotation;
   file_.emplace(RunFile::reopen(o_.output, t_rotation));
-  record_resume("t = " + std::to_string(t_rotation) + " s of rotation");
+  file_->set_attribute("case_toml", to_toml(c_));  // the resolved case, with the duration it runs to
+  record_resume("t = " + std::to_string(t_rotation) + " s of rotation" +
+                (o_.extend_seconds > 0 ? ", extended to " + std::to_string(c_.duration) + " s" : ""));
   log_ << "resuming " << o_.output << " at t = " << t_rotation << " s of rotation (step " << sim_->steps() << ")\n";
   if (o_.sabotage != RunOptions::Sabotage::none) sabotage();
 }
@@ -384,7 +417,7 @@ bool CaseRun::start_new() {
   if (o_.force)
     for (const std::string& f : side_outputs(o_.output, c_.rpm)) fs::remove(f);
   // An earlier run's checkpoints would be taken for this one's by a later --resume.
-  for (const std::string& f : {ckpt_, ckpt_ + ".prev", settle_ckpt_}) fs::remove(f);
+  for (const std::string& f : {ckpt_, ckpt_ + ".prev", settle_ckpt_, restart_}) fs::remove(f);
   log_ << "resolved case:\n" << to_toml(c_) << scene_text << std::flush;
   return true;
 }
@@ -708,9 +741,12 @@ RunSummary CaseRun::finish() {
   else if (sum_.settled.i_inf > kPatternThreshold) sum_.pattern = "LSL";
   else if (sum_.settled.i_inf < -kPatternThreshold) sum_.pattern = "SLS";
   else sum_.pattern = "none";
+  // The final state as a checkpoint first (a kill before the file is finished resumes at the
+  // end), kept as the restart --extend continues from once the file is complete.
+  save_checkpoint();
   write_outputs(t);
   file_->finish();
-  fs::remove(ckpt_);
+  fs::rename(ckpt_, restart_);
   fs::remove(ckpt_ + ".prev");
   sum_.completed = true;
   return sum_;

@@ -13,12 +13,23 @@ namespace {
 constexpr std::uint64_t kCkptMagic = 0x31545055534e5552ULL;    // "RUNSUPT1"
 constexpr std::uint64_t kSettleMagic = 0x31454c5454455353ULL;  // "SSETTLE1"
 
+// What a checkpoint's state does not depend on: the cost settings and the planned duration (a
+// resume may run longer: `tumbler run --extend`).
+Case without_free_keys(Case c) {
+  c.skin = Case{}.skin;
+  c.threads = Case{}.threads;
+  c.duration = Case{}.duration;
+  return c;
+}
+
 // Two case texts are the same case when they parse to the same case (another build may write a
 // case differently: a new key at its default, another number format); otherwise the first key
-// that differs. Skin and threads are already left out of both (checkpoint_identity).
+// that differs. Skin, threads and duration are left out of both (also of checkpoints written
+// before the duration was).
 std::string case_text_difference(const std::string& stored, const std::string& expected) {
   try {
-    const auto d = case_differences(parse_case(stored, "the checkpoint's case"), parse_case(expected, "this run's case"));
+    const auto d = case_differences(without_free_keys(parse_case(stored, "the checkpoint's case")),
+                                    without_free_keys(parse_case(expected, "this run's case")));
     return d.empty() ? "" : d.front().key + " (" + d.front().a + " in the checkpoint, " + d.front().b + " in this run's case)";
   } catch (const CaseError& e) {
     return std::string("its case does not parse (") + e.what() + ")";
@@ -71,10 +82,7 @@ RunState load_state(std::istream& in) {
 }
 
 CheckpointIdentity checkpoint_identity(const Case& c, const std::string& run_id) {
-  Case keyed = c;
-  keyed.skin = Case{}.skin;
-  keyed.threads = Case{}.threads;
-  return {static_cast<std::uint64_t>(c.seed), to_toml(keyed), run_id};
+  return {static_cast<std::uint64_t>(c.seed), to_toml(without_free_keys(c)), run_id};
 }
 
 std::string new_run_id() {

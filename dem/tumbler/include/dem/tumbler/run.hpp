@@ -33,6 +33,9 @@ struct RunOptions {
   // call, at the next step of the rotation, or while settling at the next 2000-step chunk.
   double stop_after_wall_seconds = 0;
   bool until_settled = false;  // end the run (complete) as soon as the settled test passes
+  // > 0: continue the finished run in `output` this many seconds beyond its end, from the final
+  // restart `<output>.restart` it kept; the same bits as a run that long in one go.
+  double extend_seconds = 0;
   // Verification only (tests of the monitors): right after the first checkpoint, one particle's
   // velocity is made NaN, or so fast outward (4R per step) that it leaves the tumbler in one
   // step. Never part of a case.
