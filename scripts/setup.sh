@@ -11,12 +11,15 @@ packages=(
   python3-h5py python3-numpy python3-matplotlib  # python/tumbler_io.py, for /usr/bin/python3
 )
 # Optional: the peer codes for the side-by-side benchmarks (`--peers`); clang and libFuzzer for
-# the fuzz preset (`--fuzz`, tests/fuzz/README.md).
+# the fuzz preset (`--fuzz`, tests/fuzz/README.md); a single-node Slurm and munge for the sweep
+# tests against a real scheduler (`--slurm`, tests/slurm/cluster.sh; no service is enabled or
+# configured in /etc: the cluster runs from a temporary folder).
 for arg in "$@"; do
   case $arg in
     --peers) packages+=(lammps openmpi-bin) ;;
     --fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
-    *) echo "setup: unknown option $arg (known: --peers, --fuzz)" >&2; exit 2 ;;
+    --slurm) packages+=(slurmctld slurmd slurm-client munge) ;;
+    *) echo "setup: unknown option $arg (known: --peers, --fuzz, --slurm)" >&2; exit 2 ;;
   esac
 done
 
