@@ -49,6 +49,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
 
 # Build provenance (git revision, flags) is regenerated on every build: dem/io/cmake/provenance.cmake.
 
@@ -60,6 +61,7 @@ add_subdirectory(dem)
 add_subdirectory(reduced)
 add_subdirectory(verify)
 add_subdirectory(pipeline)
+add_subdirectory(sweep)
 add_subdirectory(app)
 
 if(TUMBLER_TESTS)

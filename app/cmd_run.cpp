@@ -108,8 +108,8 @@ void add_run_command(CLI::App& root) {
   cmd->add_option("--bed", o->bed_in, "start from a settled bed file instead of filling")->check(CLI::ExistingFile);
   cmd->add_option("--save-bed", o->bed_out, "write the settled bed to this file");
   auto* stop_after = cmd->add_option("--stop-after", o->stop_after_wall_seconds,
-                                     "stop after this many wall seconds, pouring and settling included (resumable "
-                                     "once the run file exists)");
+                                     "stop after this many wall seconds, pouring and settling included, with exit "
+                                     "status 3 (resumable with --resume once the run file exists)");
   auto* extend = cmd->add_option("--extend", o->extend_seconds,
                                  "continue the finished run in --out this many simulated seconds beyond its end, from "
                                  "the final restart it kept (<out>.restart); the same bits as one longer run");
@@ -140,6 +140,7 @@ void add_run_command(CLI::App& root) {
     const auto s = dem::run_case(*o, *json ? std::cerr : std::cout);
     if (*json) print_json(summary_json(s, *o));
     else if (s.completed) print_summary(s, *o);
+    if (!s.completed) exit_code() = dem::kExitStopped;  // stopped by --stop-after: resumable
   });
 }
 

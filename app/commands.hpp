@@ -18,4 +18,6 @@ void add_bench_command(CLI::App& root);     // DEM throughput (app/cmd_bench.cpp
 void add_compare_lammps_command(CLI::App& root);  // physics beside LAMMPS (app/cmd_compare_lammps.cpp)
 void add_pipeline_command(CLI::App& root);  // DEM -> reduced -> report (app/cmd_pipeline.cpp)
 void add_verify_agreement(CLI::App& verify_cmd);  // app/cmd_verify_agreement.cpp
+void add_sweep_command(CLI::App& root);     // parameter sweeps, here or on Slurm (app/cmd_sweep.cpp)
+void add_plot_command(CLI::App& root);      // matplotlib figures of run files (app/cmd_plot.cpp)
 }  // namespace app

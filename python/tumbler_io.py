@@ -14,9 +14,17 @@ else the longest matching suffix in SUFFIX_UNITS (`_m_s` m/s, `_m2` m^2, `_deg` 
 
 Partial files. Every reader refuses a file whose name ends in `.partial` or whose root attribute
 `complete` is not 1 (or missing) with a ValueError naming the file; pass allow_partial=True to
-read a run that is still going or died.
+read a run that is still going or died. With allow_partial=True the file is opened without HDF5's
+file lock (h5py `locking=False`, like `HDF5_USE_FILE_LOCKING=FALSE`): a running `tumbler run`
+holds its `.partial` open, and a locked open of it fails with "unable to lock file". The writer
+flushes after every write, so what is read is its last flushed state.
+
+The case. `read_case` parses the resolved case the run stored (`case_toml`, docs/case-files.md)
+into nested dicts (Python's tomllib); `snapshot_times` lists the snapshots' names and times
+without reading their particles.
 """
-from typing import Dict, List, NamedTuple, Optional, Sequence
+import tomllib
+from typing import Dict, List, NamedTuple, Optional, Sequence, Tuple
 
 import h5py
 import numpy as np
@@ -72,16 +80,17 @@ def _decode(v):
 
 def _open(path, allow_partial: bool) -> h5py.File:
     path = str(path)
-    f = h5py.File(path, "r")
     if allow_partial:
-        return f
+        return h5py.File(path, "r", locking=False)   # a running writer holds the lock (module docstring)
+    refuse = "%s is not a finished run file (%s); pass allow_partial=True to read it anyway"
+    if path.endswith(".partial"):                    # before opening: a running writer holds its lock
+        raise ValueError(refuse % (path, "its name ends in .partial"))
+    f = h5py.File(path, "r")
     complete = f.attrs.get("complete")
-    if path.endswith(".partial") or complete is None or int(complete) != 1:
+    if complete is None or int(complete) != 1:
         f.close()
-        why = "its name ends in .partial" if path.endswith(".partial") else \
-            "it has no 'complete' attribute" if complete is None else "its attribute complete = %s" % complete
-        raise ValueError("%s is not a finished run file (%s); pass allow_partial=True to read it anyway"
-                         % (path, why))
+        why = "it has no 'complete' attribute" if complete is None else "its attribute complete = %s" % complete
+        raise ValueError(refuse % (path, why))
     return f
 
 
@@ -153,3 +162,26 @@ def read_snapshots(path, which: Optional[Sequence[int]] = None, allow_partial: b
             out.append(Snapshot(n, float(s.attrs["time"]), int(s.attrs.get("step", -1)),
                                 {k: _quantity(s[k]) for k in sorted(s) if isinstance(s[k], h5py.Dataset)}))
         return out
+
+
+def read_case(path, allow_partial: bool = False) -> dict:
+    """The resolved case stored in the run file (root attribute `case_toml`) as nested dicts:
+    read_case(run)["particles"]["small"]["d_mm"], read_case(run)["tumbler"]["radius_m"].
+    A KeyError naming the file when the attribute is missing, a ValueError when it is not TOML."""
+    with _open(path, allow_partial) as f:
+        if "case_toml" not in f.attrs:
+            raise KeyError("%s has no case_toml attribute (not a tumbler run file?)" % path)
+        text = _decode(f.attrs["case_toml"])
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise ValueError("%s: its case_toml attribute is not TOML: %s" % (path, e)) from None
+
+
+def snapshot_times(path, allow_partial: bool = False) -> List[Tuple[str, float]]:
+    """(group name, time [s]) of every snapshot in time order, without reading the particles;
+    position k is what read_snapshots(path, which=[k]) reads. Empty when there are none."""
+    with _open(path, allow_partial) as f:
+        g = f.get("snapshots")
+        names = sorted(g) if g is not None else []
+        return [(n, float(g[n].attrs["time"])) for n in names]

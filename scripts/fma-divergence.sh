@@ -4,7 +4,7 @@
 # error scene (R = 2.5 cm, smooth, 30 %) with the study's contact (tc = 2e-4 s, tc/dt = 10), and
 # run 10^4 steps (0.2 s) of rotation with a snapshot every 1000; a bed of another seed runs beside
 # them for the seed-to-seed scale, and the default build runs twice (it must agree with itself). Needs build/fma (cmake -S . -B build/fma -DTUMBLER_FMA=ON).
-#   scripts/fma-divergence.sh     then it prints python3 scripts/trajectory_divergence.py's table
+#   scripts/fma-divergence.sh     then it prints scripts/trajectory_divergence.py's table
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=out/fma-divergence
@@ -21,4 +21,4 @@ for run in default default-again; do
 done
 build/fma/app/tumbler run "$out/case.toml" --out "$out/fma.h5" --bed "$out/bed.txt" --quiet > /dev/null
 build/release/app/tumbler run "$out/case-seed2.toml" --out "$out/seed2.h5" --quiet > /dev/null
-python3 scripts/trajectory_divergence.py "$out/default.h5" "$out/default-again.h5" "$out/fma.h5" "$out/seed2.h5" 1308
+/usr/bin/python3 scripts/trajectory_divergence.py "$out/default.h5" "$out/default-again.h5" "$out/fma.h5" "$out/seed2.h5" 1308

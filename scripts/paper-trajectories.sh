@@ -17,7 +17,7 @@ run() {
   local resume=(--force)
   [[ -f $out.ckpt ]] && resume=(--resume)
   out/study/tumbler-paper run "cases/trajectories/$name.toml" --out "$out" "${resume[@]}" \
-    --stop-after "$chunk" --quiet >>"out/paper/$name.log" 2>&1
+    --stop-after "$chunk" --quiet >>"out/paper/$name.log" 2>&1 || (($? == 3))  # 3: stopped, resumable
 }
 run paper-smooth-f30 & run paper-rough2-f30 &
 wait

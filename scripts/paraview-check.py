@@ -5,16 +5,19 @@ packages paraview, python3-paraview; xvfb for the picture):
    xvfb-run -a pvbatch scripts/paraview-check.py RUN.xmf [TOP_VIEW.png]
 Checks, for the first and the last snapshot: the reader's time steps are the file's snapshot
 times, every particle is a point, the arrays are there with their components, and the positions
-and radii ParaView reads are the file's (h5dump). Draws the last snapshot seen along gravity,
-coloured by species, sized by radius. Exits 1 naming the first mismatch.
+and radii ParaView reads are the file's (read through python/tumbler_io.py: h5py, every digit;
+Debian's python3-h5py, which pvbatch's Python imports). Draws the last snapshot seen along
+gravity, coloured by species, sized by radius. Exits 1 naming the first mismatch.
 """
 import os
 import re
-import subprocess
 import sys
 
 from paraview import servermanager as sm
 from paraview.simple import ColorBy, GetActiveViewOrCreate, SaveScreenshot, Show, XDMFReader
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import tumbler_io as tio  # noqa: E402
 
 
 def fail(msg):
@@ -23,11 +26,16 @@ def fail(msg):
 
 
 def h5_values(h5, path):
-    """The dataset's values as floats, by h5dump (no h5py here)."""
-    text = subprocess.run(["h5dump", "-y", "-w", "0", "-m", "%.17g", "-d", path, h5], check=True, capture_output=True,
-                          text=True, env={**os.environ, "HDF5_USE_FILE_LOCKING": "FALSE"}).stdout
-    body = text[text.index("DATA {") + 6:text.rindex("}")]
-    return [float(v) for v in re.findall(r"[-+0-9.eE]+", body)]
+    """The values of the snapshot dataset /snapshots/<name>/<field> as Python floats, read through
+    tumbler_io (any file, finished or not, without HDF5's file lock, as h5dump was run before)."""
+    _, group, name, field = path.split("/")
+    names = [n for n, _ in tio.snapshot_times(h5, allow_partial=True)]
+    if group != "snapshots" or name not in names:
+        fail(f"{h5} has no {path}")
+    (snap,) = tio.read_snapshots(h5, which=[names.index(name)], allow_partial=True)
+    if field not in snap.fields:
+        fail(f"{h5} has no {path}")
+    return snap.fields[field].values.astype(float).tolist()
 
 
 def main():

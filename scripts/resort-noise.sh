@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 seeds=${1:-5}
 out=out/resort-noise
 mkdir -p "$out"
-echo 10 >/proc/self/autogroup 2>/dev/null || true   # nice acts only inside the group (scripts/study.sh)
+echo 10 >/proc/self/autogroup 2>/dev/null || true   # nice acts only inside the group (docs/sweeps.md)
 cp build/release/app/tumbler "$out/tumbler"
 pair=${PAIR:-resort}
 case $pair in

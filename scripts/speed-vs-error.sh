@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 seeds=${1:-3}
 out=out/speed-vs-error
 mkdir -p "$out"
-echo 10 >/proc/self/autogroup 2>/dev/null || true   # nice acts only inside the group (scripts/study.sh)
+echo 10 >/proc/self/autogroup 2>/dev/null || true   # nice acts only inside the group (docs/sweeps.md)
 cp build/release/app/tumbler "$out/tumbler"
 template=cases/speed-vs-error/r25-smooth.toml
 for seed in $(seq 1 "$seeds"); do

@@ -1,30 +1,36 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """How far two runs from one bed lie apart, snapshot by snapshot, beside another seed's run.
 
-   python3 scripts/trajectory_divergence.py A.h5 A_AGAIN.h5 B.h5 OTHER.h5 DENSITY
+   /usr/bin/python3 scripts/trajectory_divergence.py A.h5 A_AGAIN.h5 B.h5 OTHER.h5 DENSITY
 
 For each snapshot of A: the largest distance between a particle in A and the same particle
 (by index) in A_AGAIN (A's binary again: 0 if it is deterministic) and in B, and the kinetic
-energy (translation and rotation) and segregation index of A, B and OTHER. Read with h5dump (all
-digits; no h5py here). scripts/fma-divergence.sh runs it.
+energy (translation and rotation) and segregation index of A, B and OTHER. Read through
+python/tumbler_io.py (h5py: every digit; Debian's python3-h5py is for /usr/bin/python3), as any
+file is, finished or not (allow_partial, without HDF5's file lock, as the h5dump calls this
+script made before). scripts/fma-divergence.sh runs it.
 """
 import math
 import os
-import re
-import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import tumbler_io as tio  # noqa: E402
 
-def dataset(h5, path):
-    text = subprocess.run(["h5dump", "-y", "-w", "0", "-m", "%.17g", "-d", path, h5], check=True,
-                          capture_output=True, text=True,
-                          env={**os.environ, "HDF5_USE_FILE_LOCKING": "FALSE"}).stdout
-    return [float(v) for v in re.findall(r"[-+0-9.eE]+", text[text.index("DATA {") + 6:text.rindex("}")])]
+FIELDS = ("index", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "radius", "species")
 
 
 def snapshot(h5, group, density):
-    q = {k: dataset(h5, "/snapshots/%s/%s" % (group, k))
-         for k in ("index", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "radius", "species")}
+    names = [n for n, _ in tio.snapshot_times(h5, allow_partial=True)]
+    if group not in names:
+        sys.exit("trajectory_divergence.py: %s has no snapshot %s (it has %s)"
+                 % (h5, group, ", ".join(names) or "none"))
+    (snap,) = tio.read_snapshots(h5, which=[names.index(group)], allow_partial=True)
+    missing = [k for k in FIELDS if k not in snap.fields]
+    if missing:
+        sys.exit("trajectory_divergence.py: %s snapshot %s has no %s" % (h5, group, ", ".join(missing)))
+    # Python floats, as the values were when read as text with all digits (h5dump -m %.17g)
+    q = {k: snap.fields[k].values.astype(float).tolist() for k in FIELDS}
     order = sorted(range(len(q["index"])), key=lambda i: q["index"][i])
     q = {k: [v[i] for i in order] for k, v in q.items()}
     ke = 0.0
@@ -37,9 +43,7 @@ def snapshot(h5, group, density):
         s = 1 if q["species"][i] == 1 else 0
         sx[s] += abs(q["x"][i]) * r ** 3
         sv[s] += r ** 3
-    radius = float(subprocess.run(["h5dump", "-a", "/radius", h5], capture_output=True, text=True,
-                                  env={**os.environ, "HDF5_USE_FILE_LOCKING": "FALSE"}).stdout
-                   .split("(0):")[1].split()[0])
+    radius = float(tio.attributes(h5, allow_partial=True)["radius"])
     q["ke"], q["index_I"] = ke, (sx[1] / sv[1] - sx[0] / sv[0]) / radius
     return q
 
@@ -51,8 +55,7 @@ def largest_distance(p, q):
 
 def main():
     a, again, b, other, density = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5])
-    listing = subprocess.run(["h5ls", a + "/snapshots"], capture_output=True, text=True).stdout
-    groups = [line.split()[0] for line in listing.splitlines() if line.strip()]
+    groups = [name for name, _ in tio.snapshot_times(a, allow_partial=True)]
     print("| snapshot | max \\|Δr\\| A–A again [m] | max \\|Δr\\| A–B [m] | KE A [J] | KE B [J] "
           "| KE other seed [J] | I A | I B | I other seed |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")

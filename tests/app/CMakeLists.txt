@@ -37,3 +37,26 @@ add_test(NAME json_outputs_are_strict
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/json_outputs.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/json_outputs)
 set_tests_properties(json_outputs_are_strict PROPERTIES LABELS fast TIMEOUT 300)
+
+# `tumbler sweep` on this machine: expand, run in chunks (each point equal to a one-go run), a
+# failing point kept apart, status, collect, the Slurm script, refusals (tests/app/sweep_local.sh).
+add_test(NAME sweep_runs_here
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_local.sh $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR}/cases/ci-smooth.toml
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_local)
+set_tests_properties(sweep_runs_here PROPERTIES LABELS verify TIMEOUT 600)
+# The shipped sweeps expand into valid cases (and their points keep the names the runs under way
+# have).
+foreach(sweep study/sweep paper-study/sweep lsl-study/sweep lsl-study/r5)
+  string(REPLACE "/" "_" _name ${sweep})
+  add_test(NAME shipped_sweep_${_name} COMMAND tumbler sweep expand ${CMAKE_SOURCE_DIR}/cases/${sweep}.toml
+           --out-dir ${CMAKE_CURRENT_BINARY_DIR}/shipped_sweeps/${_name} --force)
+  set_tests_properties(shipped_sweep_${_name} PROPERTIES LABELS fast TIMEOUT 60)
+endforeach()
+set_tests_properties(shipped_sweep_study_sweep PROPERTIES PASS_REGULAR_EXPRESSION "^8 points")
+set_tests_properties(shipped_sweep_paper-study_sweep PROPERTIES PASS_REGULAR_EXPRESSION "^2 points")
+set_tests_properties(shipped_sweep_lsl-study_sweep PROPERTIES PASS_REGULAR_EXPRESSION "^6 points")
+# `tumbler plot` draws every figure of a real run file through python/tumbler_plot.py.
+add_test(NAME plot_the_quick_run
+  COMMAND tumbler plot ${CMAKE_BINARY_DIR}/test-output/pipeline-quick/run.h5 --out-dir ${CMAKE_CURRENT_BINARY_DIR}/plot --force)
+set_tests_properties(plot_the_quick_run PROPERTIES LABELS verify TIMEOUT 120 FIXTURES_REQUIRED pipeline_run
+  PASS_REGULAR_EXPRESSION "wrote .*run_surface.png.*wrote .*run_section.png.*wrote .*run_index.png.*wrote .*run_drift.png.*wrote .*run_spacetime.png")

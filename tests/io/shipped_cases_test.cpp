@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "dem/tumbler/case.hpp"
@@ -14,10 +15,18 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kCases = fs::path(TUMBLER_SOURCE_DIR) / "cases";
 
+// Sweep files (docs/sweeps.md) live beside their base cases; tests/app expands them.
+bool is_sweep_file(const fs::path& p) {
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("[sweep]", 0) == 0) return true;
+  return false;
+}
+
 std::map<std::string, dem::Case> load_all() {
   std::map<std::string, dem::Case> out;
   for (const auto& e : fs::recursive_directory_iterator(kCases))
-    if (e.path().extension() == ".toml")
+    if (e.path().extension() == ".toml" && !is_sweep_file(e.path()))
       out.emplace(fs::relative(e.path(), kCases).string(), dem::load_case(e.path().string()));
   return out;
 }
@@ -25,7 +34,7 @@ std::map<std::string, dem::Case> load_all() {
 TEST(ShippedCases, EveryCaseFileLoads) {
   std::size_t n = 0;
   for (const auto& e : fs::recursive_directory_iterator(kCases)) {
-    if (e.path().extension() != ".toml") continue;
+    if (e.path().extension() != ".toml" || is_sweep_file(e.path())) continue;
     ++n;
     SCOPED_TRACE(e.path().string());
     EXPECT_NO_THROW(dem::load_case(e.path().string()));

@@ -16,3 +16,7 @@ add_test(NAME run_file_every_dataset_described
           --prediction ${CMAKE_BINARY_DIR}/test-output/pipeline-quick/prediction.h5)
 set_tests_properties(run_file_every_dataset_described PROPERTIES LABELS verify TIMEOUT 60
   FIXTURES_REQUIRED "pipeline_run;prediction_file")
+# python/tumbler_plot.py: every figure of real run files (two short seeds it runs itself), the
+# mark, the refusals, the seeds' band and the space-time array against the file.
+add_test(NAME python_tumbler_plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_tumbler_plot.py)
+set_tests_properties(python_tumbler_plot PROPERTIES LABELS verify TIMEOUT 300 ENVIRONMENT "TUMBLER_BIN=$<TARGET_FILE:tumbler>")

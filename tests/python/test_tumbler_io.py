@@ -130,6 +130,19 @@ def test_synthetic(folder):
         assert a["pattern"] == "SLS" and a["I_inf"] == 0.25 and isinstance(a["I_inf"], float)
         assert tio.groups(path) == ["drift", "profiles", "series", "snapshots"]
 
+    def case_and_snapshot_times():
+        assert tio.read_case(path) == {"tumbler": {"radius": 0.035}}
+        assert tio.snapshot_times(path) == [("000000", 4.0)]
+        bare = os.path.join(folder, "bare.h5")
+        with h5py.File(bare, "w") as f:
+            f.attrs["complete"] = np.int64(1)
+        assert tio.snapshot_times(bare) == []
+        try:
+            tio.read_case(bare)
+            raise AssertionError("a file without case_toml read")
+        except KeyError as e:
+            assert bare in str(e) and "case_toml" in str(e)
+
     def partial():
         p0 = os.path.join(folder, "died.h5")
         write_synthetic(p0, complete=0)
@@ -137,8 +150,11 @@ def test_synthetic(folder):
         assert tio.read_series(p0, allow_partial=True)["time"].values.shape == (5,)
         p1 = os.path.join(folder, "going.h5.partial")
         write_synthetic(p1, complete=1)
-        for reader in (tio.read_series, tio.read_profiles, tio.read_snapshots, tio.read_drift, tio.attributes):
+        for reader in (tio.read_series, tio.read_profiles, tio.read_snapshots, tio.read_drift, tio.attributes,
+                       tio.read_case, tio.snapshot_times, tio.groups):
             expect_value_error(lambda: reader(p1), p1, ".partial")
+        assert tio.read_case(p1, allow_partial=True)["tumbler"]["radius"] == 0.035
+        assert tio.snapshot_times(p0, allow_partial=True) == [("000000", 4.0)]
         p2 = os.path.join(folder, "unmarked.h5")
         with h5py.File(p2, "w") as f:
             f["series/time"] = np.zeros(2)
@@ -150,7 +166,8 @@ def test_synthetic(folder):
         assert {k: tio.unit_of(k) for k in cases} == cases
 
     for name, fn in (("series", series), ("profiles", profiles), ("drift", drift), ("snapshots", snapshots),
-                     ("attributes", attrs), ("partial refused", partial), ("suffix rule", suffix_rule)):
+                     ("attributes", attrs), ("case and snapshot times", case_and_snapshot_times),
+                     ("partial refused", partial), ("suffix rule", suffix_rule)):
         check("synthetic " + name, fn)
 
 

@@ -27,14 +27,17 @@ done
 kill -9 "$first"
 wait "$first" 2>/dev/null || true
 first=
-"$tumbler" run "$case" --out "$work/new/folder/a.h5" --resume --stop-after 0.5 --quiet --no-pictures > "$work/resume.log" 2>&1 ||
+status=0
+"$tumbler" run "$case" --out "$work/new/folder/a.h5" --resume --stop-after 0.5 --quiet --no-pictures > "$work/resume.log" 2>&1 || status=$?
+((status == 0 || status == 3)) ||
   { echo "FAIL: the first run did not resume after the refused ones:"; cat "$work/resume.log"; exit 1; }
 [[ ! -e $work/new/folder/a.h5.lock ]] || { echo "FAIL: the lock outlived its run"; exit 1; }
 
 # (3) a 60 % fill is poured in stages: a stop during the pour leaves nothing behind.
 mkdir -p "$work/pour"
-"$tumbler" run "$case" --set tumbler.fill=0.6 --out "$work/pour/p.h5" --stop-after 0.0001 --quiet > "$work/pour.log" 2>&1 ||
-  { echo "FAIL: a run stopped while pouring failed:"; cat "$work/pour.log"; exit 1; }
+status=0
+"$tumbler" run "$case" --set tumbler.fill=0.6 --out "$work/pour/p.h5" --stop-after 0.0001 --quiet > "$work/pour.log" 2>&1 || status=$?
+((status == 3)) || { echo "FAIL: a run stopped while pouring exited with $status, not 3:"; cat "$work/pour.log"; exit 1; }
 grep -q "while pouring the loose bed" "$work/pour.log" || { echo "FAIL: not stopped while pouring:"; cat "$work/pour.log"; exit 1; }
 [[ -z $(ls -A "$work/pour") ]] || { echo "FAIL: a run stopped while pouring left files: $(ls -A "$work/pour")"; exit 1; }
 for bad in 0 -1 nan; do

@@ -15,7 +15,14 @@ trap 'rm -rf "$work"' EXIT
 resume=(--force) settling=0 rotating=0 stopped_at=
 for ((n = 1; n <= 200; ++n)); do
   log=$work/b$n.log
-  "$tumbler" run "$case" --out "$work/b.h5" "${resume[@]}" --stop-after "$stop" --quiet --no-pictures > "$log"
+  status=0
+  "$tumbler" run "$case" --out "$work/b.h5" "${resume[@]}" --stop-after "$stop" --quiet --no-pictures > "$log" || status=$?
+  # Exit status: 0 finished, 3 stopped and resumable, anything else a failure.
+  if [[ -f $work/b.h5 ]]; then
+    ((status == 0)) || { echo "FAIL: run $n finished with exit status $status"; exit 1; }
+  else
+    ((status == 3)) || { echo "FAIL: run $n stopped with exit status $status, not 3"; cat "$log"; exit 1; }
+  fi
   resume=(--resume)
   # A run stopped while settling is resumed where it stopped, not at an older checkpoint.
   if [[ -n $stopped_at ]]; then

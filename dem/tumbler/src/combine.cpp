@@ -20,10 +20,11 @@ std::pair<double, double> mean_se(const std::vector<double>& v) {
   return {m, v.size() > 1 ? std::sqrt(s / (n - 1) / n) : NAN};
 }
 
-// Keys that may differ between the seeds of one scene: the name (scripts give one per seed), what
+// Keys that may differ between the seeds of one scene: the name (scripts give one per seed), the
+// duration (a run may end when settled, or be extended: I(t) is combined over the shortest), what
 // only costs time (threads, skin, re-sorts, checkpoints) and what is written beside I(t)
 // (pictures, energy budget, upstream trajectories). run.seed is checked on its own: it must differ.
-const char* const kMayDiffer[] = {"case.name",       "run.threads",          "contact.skin_mm",
+const char* const kMayDiffer[] = {"case.name",       "run.threads",          "contact.skin_mm",       "run.duration_s",
                                   "contact.resort_every", "output.checkpoint_wall_s", "output.pictures",
                                   "output.energy_budget", "output.upstream_trajectories"};
 

@@ -389,7 +389,7 @@ bool CaseRun::start_new() {
   } else {
     PouredBed poured;
     try {
-      poured = pour_loose_bed(c_, c_.seed, log_, [this] { return stop_due(); });
+      poured = pour_loose_bed(c_, c_.seed, log_, [this] { return o_.stop_while_pouring && stop_due(); });
     } catch (const std::invalid_argument& e) {  // the loose start cannot place this fill
       throw CaseError(case_key_origin(o_.case_path, o_.overrides, "tumbler.fill") + ": tumbler.fill: " + e.what());
     }

@@ -32,6 +32,9 @@ struct RunOptions {
   // > 0: stop (as if killed, with a checkpoint) once this much wall time has passed since the
   // call, at the next step of the rotation, or while settling at the next 2000-step chunk.
   double stop_after_wall_seconds = 0;
+  // false: --stop-after waits for a staged pour to end (a sweep's chunks: the pour is not
+  // resumable, so one longer than a chunk would start over at every chunk, for ever).
+  bool stop_while_pouring = true;
   bool until_settled = false;  // end the run (complete) as soon as the settled test passes
   // > 0: continue the finished run in `output` this many seconds beyond its end, from the final
   // restart `<output>.restart` it kept; the same bits as a run that long in one go.
@@ -80,6 +83,11 @@ struct RunSummary {
   std::string pattern;  // "SLS", "LSL", "none", or "transient" when not settled
   std::string pictures_error;  // why the pictures were not drawn; empty when they were
 };
+
+// Exit statuses of `tumbler run` (and `tumbler sweep task`), for schedulers and scripts: 0 the
+// run finished, 2 it failed (an error, named on stderr), kExitStopped it was stopped by
+// --stop-after and continues with --resume (or, stopped while pouring, by starting it again).
+inline constexpr int kExitStopped = 3;
 
 // Runs the case; returns the summary (completed = false if stopped early by
 // stop_after_wall_seconds). Throws CaseError or std::runtime_error with a clear message.
