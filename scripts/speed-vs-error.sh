@@ -4,7 +4,7 @@
 # {10, 20, 50}, SEEDS seeds each, 4 s of rotation after the settle. The paper's settings
 # (tc = 1e-4 s, tc/dt = 50) are the reference. Each run's summary goes to out/speed-vs-error/;
 # finished runs are skipped, so the script can be stopped and started again.
-#   scripts/speed-vs-error.sh [SEEDS]     then: python3 scripts/speed_vs_error_table.py
+#   scripts/speed-vs-error.sh [SEEDS]     then: /usr/bin/python3 scripts/speed_vs_error_table.py
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seeds=${1:-3}

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Every `--json` output is strict JSON with one naming rule. Runs each command that has --json
+# (sweep status and collect included)
 # (compare-lammps needs a LAMMPS dump and is left out) and checks its stdout with
 # tests/app/check_json.py: it parses with NaN and Infinity refused (NaN must be null), and every
 # key that names a time ends in _s.
@@ -28,6 +29,11 @@ sed -e 's/^duration_s = .*/duration_s = 0.05/' -e 's/^settle_s = .*/settle_s = 0
 check run-1 -- run "$work/short.toml" --out "$work/a.h5" --no-pictures --quiet --json
 check run-2 -- run "$work/short.toml" --set run.seed=2 --out "$work/b.h5" --no-pictures --quiet --json
 check combine -- combine "$work/a.h5" "$work/b.h5" --json
+# A sweep folder's states and table (no point run).
+printf '[sweep]\nbase = "short.toml"\nname = "j-{fill}"\n[axes.fill]\n"tumbler.fill" = [0.3, 0.35]\n' > "$work/sweep.toml"
+"$tumbler" sweep expand "$work/sweep.toml" --out-dir "$work/sweep" > /dev/null
+check sweep-status -- sweep status "$work/sweep" --json
+check sweep-collect -- sweep collect "$work/sweep" --json
 # The run's summary on stdout, its log on stderr: the JSON names the run's output.
 python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["completed"] and j["output"].endswith("a.h5"), j' "$work/run-1.json"
 grep -q "settling" "$work/run-1.log" || { echo "FAIL: the run's log did not go to stderr"; exit 1; }

@@ -28,7 +28,7 @@ tumbler_run_script_test(io_run_from_bed run_from_bed.cmake)
 tumbler_run_script_test(io_run_trim_to_fill run_trim_to_fill.cmake)
 add_test(NAME io_writers_replace_only_their_own
   COMMAND ${CMAKE_COMMAND} -DTUMBLER=$<TARGET_FILE:tumbler> -DDRIFT=${CMAKE_SOURCE_DIR}/cases/reduced/closure_f30.csv
-          -DTHEIR_PNG=${CMAKE_SOURCE_DIR}/docs/figures/agreement_iinf.png
+          -DTHEIR_PNG=${CMAKE_SOURCE_DIR}/docs/figures/paraview_study_smooth_f30_s1_100s.png
           -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/io_writers_replace_only_their_own
           -P ${CMAKE_CURRENT_SOURCE_DIR}/writers_replace_only_their_own.cmake)
 set_tests_properties(io_writers_replace_only_their_own PROPERTIES LABELS fast TIMEOUT 120)

@@ -10,7 +10,8 @@ configure_file(${DRIFT} ${WORKDIR}/drift.csv COPYONLY)
 file(WRITE ${WORKDIR}/theirs.h5 "someone else's file")
 file(WRITE ${WORKDIR}/theirs.csv "a,b\n1,2\n")
 file(MAKE_DIRECTORY ${WORKDIR}/pics_profiles.png)
-# Another program's picture (matplotlib's): a PNG, but not one this program wrote.
+# Another program's picture (ParaView's, tEXt Application = ParaView): a PNG, but not one this
+# program wrote (not docs/figures/agreement_iinf.png, which scripts/agreement_plot.py marks as ours).
 configure_file(${THEIR_PNG} ${WORKDIR}/theirs.png COPYONLY)
 
 function(expect_ok what)
