@@ -14,10 +14,11 @@ allowed() {  # folder -> the include prefixes it may use
     dem/tumbler) echo "dem/engine/ dem/io/ dem/analysis/ dem/tumbler/" ;;
     dem/peers) echo "dem/engine/ dem/io/ dem/analysis/ dem/tumbler/ dem/peers/" ;;
     reduced) echo "reduced/ h5/" ;;
+    sweep) echo "dem/engine/ dem/io/ dem/analysis/ dem/tumbler/ h5/ reduced/ pipeline/ sweep/" ;;
   esac
 }
 bad=0
-for layer in h5 dem/engine dem/io dem/analysis dem/tumbler dem/peers reduced; do
+for layer in h5 dem/engine dem/io dem/analysis dem/tumbler dem/peers reduced sweep; do
   prefixes=$(allowed "$layer")
   while IFS= read -r hit; do
     file=${hit%%:*}
@@ -31,5 +32,5 @@ for layer in h5 dem/engine dem/io dem/analysis dem/tumbler dem/peers reduced; do
     fi
   done < <(grep -rn '#include "' "$layer" --include=*.cpp --include=*.hpp || true)
 done
-((bad == 0)) && echo "layers: every include points down (h5, dem/engine, io, analysis, tumbler, peers, reduced)"
+((bad == 0)) && echo "layers: every include points down (h5, dem/engine, io, analysis, tumbler, peers, reduced, sweep)"
 exit "$bad"
