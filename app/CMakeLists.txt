@@ -10,6 +10,8 @@ add_executable(tumbler
   cmd_compare_lammps.cpp
   cmd_pipeline.cpp
   cmd_verify_agreement.cpp
+  cmd_export_lammps.cpp
+  cmd_import_lammps.cpp
   cmd_sweep.cpp
   cmd_plot.cpp
   python_figures.cpp

@@ -20,4 +20,5 @@ void add_pipeline_command(CLI::App& root);  // DEM -> reduced -> report (app/cmd
 void add_verify_agreement(CLI::App& verify_cmd);  // app/cmd_verify_agreement.cpp
 void add_sweep_command(CLI::App& root);     // parameter sweeps, here or on Slurm (app/cmd_sweep.cpp)
 void add_plot_command(CLI::App& root);      // matplotlib figures of run files (app/cmd_plot.cpp)
+void add_lammps_commands(CLI::App& root);   // export-lammps, import-lammps (app/cmd_export_lammps.cpp)
 }  // namespace app

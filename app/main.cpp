@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   app::add_bench_command(root);
   app::add_compare_lammps_command(root);
   app::add_pipeline_command(root);
+  app::add_lammps_commands(root);
   app::add_sweep_command(root);
   app::add_plot_command(root);
   try {

@@ -70,6 +70,11 @@ dem_layer(peers
   peers/src/lammps_dump.cpp
   peers/src/shared_scene.cpp
   peers/src/compare_lammps.cpp
+  peers/src/lammps_types.cpp
+  peers/src/lammps_deck.cpp
+  peers/src/frame_series.cpp
+  peers/src/export_lammps.cpp
+  peers/src/import_lammps.cpp
 )
 target_link_libraries(dem_peers PUBLIC dem_tumbler PRIVATE nlohmann_json::nlohmann_json)
 

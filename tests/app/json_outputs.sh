@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every `--json` output is strict JSON with one naming rule. Runs each command that has --json
-# (sweep status and collect included)
+# (sweep status and collect, export-lammps included)
 # (compare-lammps needs a LAMMPS dump and is left out) and checks its stdout with
 # tests/app/check_json.py: it parses with NaN and Infinity refused (NaN must be null), and every
 # key that names a time ends in _s.
@@ -29,6 +29,7 @@ sed -e 's/^duration_s = .*/duration_s = 0.05/' -e 's/^settle_s = .*/settle_s = 0
 check run-1 -- run "$work/short.toml" --out "$work/a.h5" --no-pictures --quiet --json
 check run-2 -- run "$work/short.toml" --set run.seed=2 --out "$work/b.h5" --no-pictures --quiet --json
 check combine -- combine "$work/a.h5" "$work/b.h5" --json
+check export-lammps -- export-lammps "$work/short.toml" --out-dir "$work/deck" --quiet --json
 # A sweep folder's states and table (no point run).
 printf '[sweep]\nbase = "short.toml"\nname = "j-{fill}"\n[axes.fill]\n"tumbler.fill" = [0.3, 0.35]\n' > "$work/sweep.toml"
 "$tumbler" sweep expand "$work/sweep.toml" --out-dir "$work/sweep" > /dev/null

@@ -40,7 +40,8 @@ std::vector<std::string> words(const std::string& s) {
 }
 }  // namespace
 
-LammpsDumpReader::LammpsDumpReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
+LammpsDumpReader::LammpsDumpReader(std::istream& in, std::string source, SpeciesOf species_of)
+    : in_(in), source_(std::move(source)), species_of_(std::move(species_of)) {}
 
 bool LammpsDumpReader::getline(std::string& s) {
   if (!std::getline(in_, s)) return false;
@@ -74,17 +75,25 @@ bool LammpsDumpReader::next(LammpsDumpFrame& f) {
     if (t.empty() || *end != '\0' || errno) fail("expected " + what + " (an integer), found '" + t + "'");
     return v;
   };
-  expect_item("TIMESTEP");
-  need_line("the step number");
-  f.step = integer("the step number");
-  need_line("'ITEM: NUMBER OF ATOMS' or 'ITEM: TIME'");
-  if (trim(line) == "ITEM: TIME") {
+  auto read_time = [&] {
     need_line("the time");
     const std::string t = trim(line);
     char* end = nullptr;
     f.time = std::strtod(t.c_str(), &end);
     if (t.empty() || *end != '\0') fail("expected the time (a number), found '" + t + "'");
     f.has_time = true;
+  };
+  // `dump_modify time yes` puts ITEM: TIME first; hand-written dumps may have it after the step.
+  if (trim(line) == "ITEM: TIME") {
+    read_time();
+    need_line("'ITEM: TIMESTEP'");
+  }
+  expect_item("TIMESTEP");
+  need_line("the step number");
+  f.step = integer("the step number");
+  need_line("'ITEM: NUMBER OF ATOMS' or 'ITEM: TIME'");
+  if (trim(line) == "ITEM: TIME" && !f.has_time) {
+    read_time();
     need_line("'ITEM: NUMBER OF ATOMS'");
   }
   expect_item("NUMBER OF ATOMS");
@@ -125,7 +134,7 @@ bool LammpsDumpReader::next(LammpsDumpFrame& f) {
   f.spins = nspin == 3;
 
   struct Row {
-    int type;
+    int species;
     double v[13];
   };
   std::map<long long, Row> rows;
@@ -145,12 +154,24 @@ bool LammpsDumpReader::next(LammpsDumpFrame& f) {
     if (*s != '\0') fail("atom row " + std::to_string(a + 1) + ": more than the header's " + std::to_string(ncol) + " columns");
     const double idv = vals[req[0]], tv = vals[req[1]];
     if (idv != std::floor(idv)) fail("atom id " + std::to_string(idv) + " is not an integer");
-    if (tv != 1.0 && tv != 2.0) {
+    int species = -1;
+    const auto tname = [tv] {
       char t[64];
       std::snprintf(t, sizeof t, "%g", tv);
-      fail("atom type " + std::string(t) + ": expected 1 (small) or 2 (large)");
+      return std::string(t);
+    };
+    if (!species_of_) {
+      if (tv != 1.0 && tv != 2.0) fail("atom type " + tname() + ": expected 1 (small) or 2 (large)");
+      species = tv == 1.0 ? kSmall : kLarge;
+    } else {
+      if (tv != std::floor(tv) || !(tv >= 1)) fail("atom type " + tname() + ": must be a whole number >= 1");
+      try {
+        species = species_of_(static_cast<long long>(tv), vals[req[2]]);
+      } catch (const std::runtime_error& e) {
+        fail("atom row " + std::to_string(a + 1) + ": " + e.what());
+      }
     }
-    Row r{static_cast<int>(tv), {}};
+    Row r{species, {}};
     for (int k = 2; k < 10; ++k) r.v[k - 2] = vals[req[k]];
     for (int k = 0; k < 3; ++k) r.v[8 + k] = f.spins ? vals[spin[k]] : 0.0;
     if (!(r.v[0] > 0) || !std::isfinite(r.v[0])) fail("diameter " + std::to_string(r.v[0]) + ": must be > 0");
@@ -161,7 +182,7 @@ bool LammpsDumpReader::next(LammpsDumpFrame& f) {
       fail("atom id " + std::to_string(static_cast<long long>(idv)) + " appears twice in the frame of step " + std::to_string(f.step));
   }
   for (const auto& [id, r] : rows) {
-    const int species = r.type == 1 ? kSmall : kLarge;
+    const int species = r.species;
     const double rad = 0.5 * r.v[0], m = r.v[1];
     const auto i = f.particles.add({r.v[2], r.v[3], r.v[4]}, rad, m / (4.0 / 3.0 * std::numbers::pi * rad * rad * rad), species);
     // The file's mass, not the one recomputed from the density (they differ in the last bits).
@@ -171,6 +192,7 @@ bool LammpsDumpReader::next(LammpsDumpFrame& f) {
     f.particles.set_velocity(i, {r.v[5], r.v[6], r.v[7]});
     f.particles.set_spin(i, {r.v[8], r.v[9], r.v[10]});
     (species == kSmall ? f.small : f.large) += 1;
+    f.ids.push_back(id);
   }
   return true;
 }
