@@ -60,6 +60,7 @@ dem_layer(tumbler
   tumbler/src/run.cpp
   tumbler/src/run_checkpoint.cpp
   tumbler/src/run_cost.cpp
+  tumbler/src/run_results.cpp
   tumbler/src/combine.cpp
   tumbler/src/trajectory_output.cpp
 )

@@ -35,7 +35,7 @@ int run_child(const std::vector<std::string>& argv) {
   if (pid < 0) return 2;
   if (pid == 0) {
     // Background priority that holds under autogroup scheduling, where nice acts only within a
-    // group: a session (and so a group) of its own, lowered to 19, without touching the caller's.
+    // group: setsid gives the chunk an autogroup of its own, lowered to 19; the caller's stays as it is.
     setsid();
     if (FILE* g = std::fopen("/proc/self/autogroup", "w")) {
       std::fputs("19", g);

@@ -22,6 +22,7 @@
 #include "dem/io/run_file.hpp"
 #include "dem/tumbler/filling.hpp"
 #include "dem/tumbler/run_cost.hpp"
+#include "dem/tumbler/run_results.hpp"
 #include "dem/tumbler/scene.hpp"
 #include "dem/tumbler/trajectory_output.hpp"
 #include "run_checkpoint.hpp"
@@ -103,15 +104,6 @@ std::vector<std::string> side_outputs(const std::string& h5, double rpm) {
     out.push_back(b + suffix);
   for (const auto& w : standard_windows(rpm)) out.push_back(b + "_" + w.name + ".csv");
   return out;
-}
-
-// A drift table as run-file columns (/drift, /drift_early, /drift_late).
-Columns drift_columns(const DriftColumns& d) {
-  return {{"x_m", d.x_m}, {"mean_dx_small_m", d.mean_dx_small_m}, {"mean_dx_large_m", d.mean_dx_large_m},
-          {"var_dx_small_m2", d.var_dx_small_m2}, {"var_dx_large_m2", d.var_dx_large_m2},
-          {"pass_period_s", d.pass_period_s}, {"pass_period_small_s", d.pass_period_small_s},
-          {"pass_period_large_s", d.pass_period_large_s}, {"n_small", d.n_small}, {"n_large", d.n_large},
-          {"se_dx_small_m", d.se_dx_small_m}, {"se_dx_large_m", d.se_dx_large_m}};
 }
 
 std::string fmt_time(double s) {
@@ -693,58 +685,20 @@ void CaseRun::save_stopped() {
 RunSummary CaseRun::finish() {
   const Simulation& S = *sim_;
   const double wall_s = std::chrono::duration<double>(Clock::now() - wall0_).count();
-  const auto& s = st_.series;
-  const auto& t = s.at("time");
   for (std::size_t i = 0; i < S.particles().size(); ++i) {
     const auto& p = S.particles();
     if (p.fixed(i)) ++sum_.wall;
     else if (p.species[i] == kLarge) ++sum_.large;
     else ++sum_.small;
   }
-  sum_.simulated = t.empty() ? 0 : t.back();
   sum_.particle_steps_per_second =
       static_cast<double>(S.steps() - st_.rotation_step0 - start_step_) * static_cast<double>(nfree_) / wall_s;
   sum_.achieved_fill = st_.achieved_fill;
-  // Flow statistics after the first quarter turn (the start-up of the flow).
-  const double t_flow = 0.25 * 60.0 / c_.rpm;
-  auto mean_after = [&](const std::string& name) {
-    double acc = 0;
-    int n = 0;
-    for (std::size_t k = 0; k < t.size(); ++k)
-      if (t[k] >= t_flow && std::isfinite(s.at(name)[k])) { acc += s.at(name)[k]; ++n; }
-    return n ? acc / n : NAN;
-  };
-  sum_.angle_of_repose = mean_after("angle_of_repose_deg");
-  sum_.flowing_layer = mean_after("flowing_layer_m");
-  sum_.surface_speed = mean_after("surface_speed_m_s");
-  sum_.corotation = mean_after("wall_corotation");
-  sum_.bed_corotation = mean_after("bed_corotation");
-  // Slip: the layer at the wall turns at less than half the wall's rate (bed_slips). Slumping:
-  // flow_slumps on the surface speed after the first quarter turn.
-  sum_.slipping = bed_slips(sum_.corotation);
-  std::vector<double> u_flow;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= t_flow) u_flow.push_back(s.at("surface_speed_m_s")[k]);
-  sum_.slumping = flow_slumps(u_flow);
-  for (double r : s.at("energy_residual")) sum_.energy_residual_max = std::max(sum_.energy_residual_max, std::fabs(r));
-  for (double v : s.at("max_overlap")) sum_.max_overlap = std::max(sum_.max_overlap, v);
-  if (!c_.energy_budget) sum_.energy_residual_max = NAN;
-  const auto& rs = s.at("core_segregation");
-  sum_.radially_segregated = !rs.empty() && rs.back() > kRadialThreshold;
-  sum_.settled = settled_test(t, s.at("segregation_index"), kSettledWindow);
-  for (std::size_t k = 1, n = t.size(); n > 0 && k <= 8; ++k) {
-    const std::size_t at = k * n / 8 - (k * n / 8 > 0 ? 1 : 0);
-    if (sum_.index_so_far.empty() || sum_.index_so_far.back()[0] != t[at])
-      sum_.index_so_far.push_back({t[at], s.at("segregation_index")[at]});
-  }
-  if (!sum_.settled.settled) sum_.pattern = "transient";
-  else if (sum_.settled.i_inf > kPatternThreshold) sum_.pattern = "LSL";
-  else if (sum_.settled.i_inf < -kPatternThreshold) sum_.pattern = "SLS";
-  else sum_.pattern = "none";
+  summarise_series(sum_, st_.series, c_);
   // The final state as a checkpoint first (a kill before the file is finished resumes at the
   // end), kept as the restart --extend continues from once the file is complete.
   save_checkpoint();
-  write_outputs(t);
+  write_outputs(st_.series.at("time"));
   file_->finish();
   fs::rename(ckpt_, restart_);
   fs::remove(ckpt_ + ".prev");
@@ -757,15 +711,7 @@ void CaseRun::write_outputs(const std::vector<double>& t) {
   const Simulation& S = *sim_;
   const auto& s = st_.series;
   file_->write_series(st_.series);
-  const Attributes result{{"I_inf", sum_.settled.i_inf}, {"I_inf_error", sum_.settled.i_inf_error},
-                          {"I_fluctuation", sum_.settled.fluctuation}, {"settled", std::int64_t(sum_.settled.settled)},
-                          {"pattern", sum_.pattern}, {"angle_of_repose_deg", sum_.angle_of_repose},
-                          {"flowing_layer_m", sum_.flowing_layer}, {"surface_speed_m_s", sum_.surface_speed},
-                          {"wall_corotation", sum_.corotation}, {"bed_corotation", sum_.bed_corotation},
-                          {"slipping", std::int64_t(sum_.slipping)},
-                          {"slumping", std::int64_t(sum_.slumping)},
-                          {"energy_residual_max", sum_.energy_residual_max}};
-  for (const auto& [k, v] : result) file_->set_attribute(k, v);
+  for (const auto& [k, v] : result_attributes(sum_)) file_->set_attribute(k, v);
   // The drift table in the reduced model's format: /drift in the run file and a CSV beside it.
   // Every group the summary names is there, empty with passes = 0 when nothing qualified.
   const DriftColumns drift = tracker_.table();

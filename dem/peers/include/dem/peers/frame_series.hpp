@@ -1,11 +1,10 @@
 // The run driver's sampling schedule and its analysis of one state (dem/tumbler/src/run.cpp:
-// CaseRun::rotate, sample, finish, write_outputs), for states that come from elsewhere: the frames
+// CaseRun::rotate, sample), for states that come from elsewhere: the frames
 // of a LAMMPS run (import_lammps.hpp). The same dem/analysis functions with the same settings, so
 // that a run file from either code means the same thing. What needs our engine's contact state is
 // not measured: the wall's work and the dissipation (NaN, as with output.energy_budget = false);
 // mechanical_energy_change_J is kinetic + potential (no stored spring energy).
-//
-// run.cpp keeps these steps inside its CaseRun; were they public there, this file would go.
+// The results of the finished series are dem/tumbler/run_results.hpp's, as for our runs.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +14,7 @@
 #include "dem/io/run_file.hpp"
 #include "dem/tumbler/case.hpp"
 #include "dem/tumbler/run.hpp"
+#include "dem/tumbler/run_results.hpp"
 
 namespace dem {
 
@@ -36,13 +36,5 @@ double largest_overlap(const Particles& p, const Case& c);
 
 // One sample of /series at rotation time t (CaseRun::sample).
 void sample_series(Columns& series, double t, const Particles& p, const Case& c, double energy0);
-
-// The results CaseRun::finish works out from the series, into s (flow statistics after the
-// first quarter turn, slip, slumping, radial segregation, the settled test, I so far, pattern).
-void summarise_series(RunSummary& s, const Columns& series, const Case& c);
-// Those results as the run file's root attributes (CaseRun::write_outputs).
-Attributes result_attributes(const RunSummary& s);
-// A drift table as run-file columns (/drift, /drift_early, /drift_late).
-Columns drift_columns(const DriftColumns& d);
 
 }  // namespace dem
