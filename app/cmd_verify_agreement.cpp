@@ -23,16 +23,16 @@ namespace fs = std::filesystem;
 void add_verify_agreement(CLI::App& verify_cmd) {
   struct Options {
     bool quick = false, force = false;
-    std::vector<std::string> cases;
-    std::string out = "agreement-quick", runs, settings, output, csv;
+    std::vector<std::string> cases, runs;
+    std::string out = "agreement-quick", settings, output, csv;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = verify_cmd.add_subcommand("agreement", "DEM against the reduced model's blind prediction "
-                                                     "(--quick: pipeline on tiny scenes; --runs DIR: study table)");
+                                                     "(--quick: pipeline on tiny scenes; --runs DIR...: study table)");
   auto* quick = cmd->add_flag("--quick", o->quick, "run the pipeline's quick mode on --cases and check its outputs");
   cmd->add_option("--cases", o->cases, "tiny case files for --quick (two or more)")->check(CLI::ExistingFile)->needs(quick);
   cmd->add_option("--out-dir", o->out, "output folder for --quick")->capture_default_str();
-  auto* runs = cmd->add_option("--runs", o->runs, "directory of finished run files (*.h5), e.g. out/study")
+  auto* runs = cmd->add_option("--runs", o->runs, "folders of finished run files (*.h5), one or more, e.g. out/study out/paper-study")
                    ->check(CLI::ExistingDirectory)->excludes(quick);
   cmd->add_option("--settings", o->settings, "prediction settings (default docs/agreement-settings.toml)")
       ->check(CLI::ExistingFile);
@@ -42,7 +42,7 @@ void add_verify_agreement(CLI::App& verify_cmd) {
   cmd->add_flag("--force", o->force, "replace an existing --out or --csv this command wrote");
   cmd->callback([o] {
     if (!o->quick && o->runs.empty())
-      throw std::invalid_argument("verify agreement: give --quick (with --cases) or --runs DIR");
+      throw std::invalid_argument("verify agreement: give --quick (with --cases) or --runs DIR...");
     const AgreementSettings s = read_agreement_settings(o->settings.empty() ? default_agreement_settings_path() : o->settings);
     if (o->quick) {
       if (o->cases.size() < 2)
@@ -69,8 +69,8 @@ void add_verify_agreement(CLI::App& verify_cmd) {
     // first line, which an empty table has too).
     const auto first_line = [](const std::string& t) { return t.substr(0, t.find('\n')); };
     if (!o->output.empty())
-      dem::claim_output({o->output, dem::OutputKind::text, first_line(agreement_table({}, {}, {}, s))}, o->force, {o->runs});
-    if (!o->csv.empty()) dem::claim_output({o->csv, dem::OutputKind::text, first_line(agreement_csv({}))}, o->force, {o->runs});
+      dem::claim_output({o->output, dem::OutputKind::text, first_line(agreement_table({}, {}, {}, s))}, o->force, o->runs);
+    if (!o->csv.empty()) dem::claim_output({o->csv, dem::OutputKind::text, first_line(agreement_csv({}))}, o->force, o->runs);
     std::vector<std::string> running, failed;
     const std::vector<RunRecord> records = evaluate_runs(o->runs, s, running, failed);
     const std::string table = agreement_table(records, running, failed, s);

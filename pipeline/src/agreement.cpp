@@ -171,22 +171,25 @@ Skill skill(const std::vector<RunRecord>& runs, std::size_t window) {
   return k;
 }
 
-std::vector<RunRecord> evaluate_runs(const std::string& runs_dir, const AgreementSettings& s,
+std::vector<RunRecord> evaluate_runs(const std::vector<std::string>& runs_dirs, const AgreementSettings& s,
                                      std::vector<std::string>& running, std::vector<std::string>& failed) {
-  std::vector<std::string> done;
-  for (const auto& e : fs::directory_iterator(runs_dir)) {
-    const std::string p = e.path().string();
-    if (e.path().extension() == ".h5") done.push_back(p);
-    else if (p.size() > 11 && p.compare(p.size() - 11, 11, ".h5.partial") == 0) running.push_back(p);
-  }
-  std::sort(done.begin(), done.end());
-  std::sort(running.begin(), running.end());
   std::vector<RunRecord> runs;
-  for (const auto& f : done) {
-    try {
-      runs.push_back(evaluate_run(f, s));
-    } catch (const std::exception& e) {
-      failed.push_back(fs::path(f).stem().string() + ": " + e.what());
+  for (const auto& dir : runs_dirs) {
+    std::vector<std::string> done, going;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string p = e.path().string();
+      if (e.path().extension() == ".h5") done.push_back(p);
+      else if (p.size() > 11 && p.compare(p.size() - 11, 11, ".h5.partial") == 0) going.push_back(p);
+    }
+    std::sort(done.begin(), done.end());
+    std::sort(going.begin(), going.end());
+    running.insert(running.end(), going.begin(), going.end());
+    for (const auto& f : done) {
+      try {
+        runs.push_back(evaluate_run(f, s));
+      } catch (const std::exception& e) {
+        failed.push_back(fs::path(f).stem().string() + ": " + e.what());
+      }
     }
   }
   return runs;

@@ -11,6 +11,15 @@ tumbler_cli_test(verify_agreement_quick ARGS verify agreement --quick
   --cases ${CMAKE_SOURCE_DIR}/tests/scene/cases/pipeline-smooth.toml ${CMAKE_SOURCE_DIR}/tests/scene/cases/pipeline-rough.toml
   --out-dir ${CMAKE_BINARY_DIR}/test-output/agreement-quick LABEL verify TIMEOUT 600)
 
+# --runs takes several folders (a study spans sweep folders): the rows of both, in the order given
+# (each row is named by its file, run.h5 in both: the walls tell them apart).
+set_tests_properties(verify_agreement_quick PROPERTIES FIXTURES_SETUP agreement_quick_runs)
+tumbler_cli_test(verify_agreement_runs_of_two_folders ARGS verify agreement
+  --runs ${CMAKE_BINARY_DIR}/test-output/agreement-quick/pipeline-smooth ${CMAKE_BINARY_DIR}/test-output/agreement-quick/pipeline-rough
+  LABEL verify TIMEOUT 120)
+set_tests_properties(verify_agreement_runs_of_two_folders PROPERTIES FIXTURES_REQUIRED agreement_quick_runs
+  PASS_REGULAR_EXPRESSION "\\| run \\| smooth [^\n]*\n\\| run \\| rough 2 mm ")
+
 # `tumbler predict --drift RUN.h5` takes the bed from the run file (R = 2 cm here, not the 7 cm
 # default), refuses an option that contradicts it, and takes one with --override, saying so.
 set_tests_properties(pipeline_quick PROPERTIES FIXTURES_SETUP pipeline_run)

@@ -16,3 +16,12 @@ endif()
 add_test(NAME readme_commands_answer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.sh
          $<TARGET_FILE:tumbler> ${CMAKE_SOURCE_DIR}/README.md)
 set_tests_properties(readme_commands_answer PROPERTIES LABELS fast TIMEOUT 60)
+# scripts/bed_from_snapshot.py: a bed from the quick run's last snapshot, to the bit, that
+# `tumbler run --bed` starts from; no overwrite without --force, never of a file that is not a bed.
+if(NOT TUMBLER_FAST_TIER_ONLY)
+  add_test(NAME bed_from_snapshot
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bed_from_snapshot_test.sh $<TARGET_FILE:tumbler>
+            ${CMAKE_SOURCE_DIR}/scripts/bed_from_snapshot.py ${CMAKE_SOURCE_DIR}/tests/scene/cases/pipeline-smooth.toml
+            ${CMAKE_BINARY_DIR}/test-output/pipeline-quick/run.h5)
+  set_tests_properties(bed_from_snapshot PROPERTIES LABELS verify TIMEOUT 120 FIXTURES_REQUIRED pipeline_run)
+endif()

@@ -32,9 +32,10 @@ struct RunRecord {
 };
 RunRecord evaluate_run(const std::string& file, const AgreementSettings& s);
 
-// Every finished run file (*.h5) of a folder, in name order; runs still going (*.h5.partial) go to
-// `running`, files that could not be read to `failed` (with the reason).
-std::vector<RunRecord> evaluate_runs(const std::string& runs_dir, const AgreementSettings& s,
+// Every finished run file (*.h5) of the folders, in name order within each folder, the folders in
+// the order given (a study spans sweep folders: out/study, out/paper-study, ...); runs still going
+// (*.h5.partial) go to `running`, files that could not be read to `failed` (with the reason).
+std::vector<RunRecord> evaluate_runs(const std::vector<std::string>& runs_dirs, const AgreementSettings& s,
                                      std::vector<std::string>& running, std::vector<std::string>& failed);
 
 // The skill test of one window (0 early, 1 late) over the settled runs: the mean |ΔI| of the
