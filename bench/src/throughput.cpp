@@ -193,7 +193,7 @@ BenchResult run_bench(const BenchOptions& o, std::ostream& log) {
       // it (inner envelope R), so a bed particle overlaps one only as much as it overlapped
       // LAMMPS's wall. Measured, and any particle overlapping by more than 1 % of its diameter
       // would be dropped.
-      const RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter);
+      const RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter, c.wall_lattice);
       Particles kept;
       double worst = 0;
       std::size_t dropped = 0;

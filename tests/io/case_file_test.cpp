@@ -47,6 +47,12 @@ TEST(CaseFile, RoughWallReadsItsParticleDiameter) {
       with("wall = \"smooth\"", "wall = \"rough\"\nwall_particle_d_mm = 1.5"));
   EXPECT_EQ(c.wall, dem::WallKind::rough);
   EXPECT_EQ(c.wall_particle_diameter, 0.0015);
+  EXPECT_EQ(c.wall_lattice, dem::RoughLattice::rings);  // the default: no handedness
+  const dem::Case f = dem::parse_case(
+      with("wall = \"smooth\"", "wall = \"rough\"\nwall_particle_d_mm = 2\nwall_lattice = \"fibonacci\""));
+  EXPECT_EQ(f.wall_lattice, dem::RoughLattice::fibonacci);
+  EXPECT_NE(dem::to_toml(f).find("wall_lattice = \"fibonacci\""), std::string::npos);
+  EXPECT_EQ(dem::parse_case(dem::to_toml(f)).wall_lattice, dem::RoughLattice::fibonacci);
 }
 
 struct BadCase {
@@ -106,6 +112,10 @@ std::vector<BadCase> bad_cases() {
        {"tumbler.wall_particle_d_mm", "missing", "[0.1, 10]"}},
       {"smooth wall with d_w", with("wall = \"smooth\"", "wall = \"smooth\"\nwall_particle_d_mm = 2"),
        {"tumbler.wall_particle_d_mm = 2", "not allowed for wall = \"smooth\""}},
+      {"unknown wall lattice", with("wall = \"smooth\"", "wall = \"rough\"\nwall_particle_d_mm = 2\nwall_lattice = \"spiral\""),
+       {"tumbler.wall_lattice = \"spiral\"", "\"rings\", \"fibonacci\""}},
+      {"smooth wall with a lattice", with("wall = \"smooth\"", "wall = \"smooth\"\nwall_lattice = \"rings\""),
+       {"tumbler.wall_lattice = \"rings\"", "not allowed for wall = \"smooth\""}},
       {"unknown wall", with("wall = \"smooth\"", "wall = \"bumpy\""),
        {"tumbler.wall = \"bumpy\"", "\"smooth\", \"rough\""}},
       {"negative interval", with("series_interval_s = 0.01", "series_interval_s = -1"),

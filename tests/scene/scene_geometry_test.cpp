@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <set>
 #include <random>
 #include <sstream>
 #include <tuple>
@@ -21,25 +22,77 @@
 using dem::Vec3;
 
 TEST(RoughWall, IsACloselyPackedMonolayerWithNoHoleAFlowingParticleFitsThrough) {
-  for (double dw : {1.5e-3, 2e-3, 4e-3}) {
-    const auto w = dem::make_rough_wall(0.035, dw);
-    const auto st = dem::rough_wall_stats(w);
-    // Centres at R + d_w/2: the inner envelope is the tumbler radius.
-    for (const Vec3& c : w.centres) ASSERT_NEAR(norm(c), 0.035 + dw / 2, 1e-12);
-    // Neighbours touch or overlap slightly (a relaxed Fibonacci lattice is jammed, not
-    // hexagonal: measured mean spacing 0.91–0.92 d_w).
-    EXPECT_GT(st.nearest_mean / dw, 0.85) << "d_w = " << dw;
-    EXPECT_LE(st.nearest_max / dw, 1.0) << "d_w = " << dw;
-    EXPECT_GT(st.nearest_min / dw, 0.8);
-    EXPECT_GT(st.coverage, 0.85);  // hexagonal close packing: 0.907
-    // Hexagonal packing leaves holes of (1/√3 − 1/2) d_w = 0.077 d_w; the lattice's defects more.
-    EXPECT_GT(st.largest_hole_radius, 0.07 * dw);
-    EXPECT_LT(st.largest_hole_radius, 0.25 * dw);
-    // The smallest flowing particle (2 mm − 5 %) cannot pass: its radius exceeds every hole.
-    EXPECT_LT(st.largest_hole_radius, 0.95e-3) << "d_w = " << dw;
-    std::printf("d_w = %.1f mm: %zu particles, spacing %.3f / %.3f / %.3f d_w, coverage %.3f, largest hole %.3f d_w\n",
-                dw * 1e3, st.count, st.nearest_mean / dw, st.nearest_min / dw, st.nearest_max / dw, st.coverage,
-                st.largest_hole_radius / dw);
+  for (auto lattice : {dem::RoughLattice::rings, dem::RoughLattice::fibonacci})
+    for (double dw : {1.5e-3, 2e-3, 4e-3}) {
+      const auto w = dem::make_rough_wall(0.035, dw, lattice);
+      const auto st = dem::rough_wall_stats(w);
+      const char* name = lattice == dem::RoughLattice::fibonacci ? "fibonacci" : "rings";
+      // Centres at R + d_w/2: the inner envelope is the tumbler radius.
+      for (const Vec3& c : w.centres) ASSERT_NEAR(norm(c), 0.035 + dw / 2, 1e-12);
+      // Neighbours touch or overlap slightly (a relaxed layer is jammed, not hexagonal).
+      EXPECT_GT(st.nearest_mean / dw, 0.85) << name << " d_w = " << dw;
+      EXPECT_LE(st.nearest_max / dw, 1.0) << name << " d_w = " << dw;
+      EXPECT_GT(st.nearest_min / dw, 0.8) << name;
+      EXPECT_GT(st.coverage, 0.85) << name;  // hexagonal close packing: 0.907
+      // Hexagonal packing leaves holes of (1/√3 − 1/2) d_w = 0.077 d_w; the lattice's defects more.
+      EXPECT_GT(st.largest_hole_radius, 0.07 * dw) << name;
+      EXPECT_LT(st.largest_hole_radius, 0.25 * dw) << name << " d_w = " << dw;
+      // The smallest flowing particle (2 mm − 5 %) cannot pass: its radius exceeds every hole.
+      EXPECT_LT(st.largest_hole_radius, 0.95e-3) << name << " d_w = " << dw;
+      std::printf("%s d_w = %.1f mm: %zu particles, spacing %.3f / %.3f / %.3f d_w, coverage %.3f, largest hole %.3f d_w\n",
+                  name, dw * 1e3, st.count, st.nearest_mean / dw, st.nearest_min / dw, st.nearest_max / dw,
+                  st.coverage, st.largest_hole_radius / dw);
+    }
+}
+
+TEST(RoughWall, RingLayerIsSymmetricUnderXToMinusX) {
+  // The tumbler and its rotation are symmetric under x -> -x; the default layer is too, exactly:
+  // every centre off the equator has its mirror image among the centres.
+  for (double R : {0.035, 0.07})
+    for (double dw : {2e-3, 4e-3}) {
+      const auto w = dem::make_rough_wall(R, dw);
+      std::set<std::tuple<double, double, double>> at;
+      std::size_t north = 0, south = 0;
+      for (const Vec3& c : w.centres) {
+        at.insert({c.x, c.y, c.z});
+        north += c.x > 0;
+        south += c.x < 0;
+      }
+      EXPECT_EQ(north, south);
+      for (const Vec3& c : w.centres) ASSERT_EQ(at.count({-c.x, c.y, c.z}), 1u) << "R = " << R << " d_w = " << dw;
+    }
+}
+
+// A layer whose hexagonal rows lean the same way on both hemispheres is a screw about the axis it
+// turns on: it conveys the particles sliding over it along x, one way (the relaxed Fibonacci
+// lattice, measured: mean Im ψ6 of 0.78-0.85 over |x| < 0.6 R_c at R = 7 cm, the same sign on both
+// hemispheres; the R = 7 cm rough run's early passes drifted 82 ± 14 µm towards -x (small) and
+// 105 ± 40 µm towards +x (large) per pass, docs/results.md). The default ring layer is mirrored,
+// so its hemispheres have opposite handedness by construction; this holds each zone of one
+// hemisphere to a handedness far below the Fibonacci lattice's, and shows that the measure sees it.
+TEST(RoughWall, RingLayerHasNoScrewTheFibonacciLatticeDoes) {
+  const double zones[][2] = {{0.0, 0.3}, {0.3, 0.6}, {0.6, 0.9}};
+  for (double R : {0.035, 0.07}) {
+    const auto rings = dem::make_rough_wall(R, 2e-3);
+    const auto fib = dem::make_rough_wall(R, 2e-3, dem::RoughLattice::fibonacci);
+    double fib_worst = 0.0;
+    for (const auto& z : zones) {
+      const auto m = dem::rough_wall_handedness(rings, +1, z[0], z[1]);
+      const auto mm = dem::rough_wall_handedness(rings, -1, z[0], z[1]);
+      const auto f = dem::rough_wall_handedness(fib, +1, z[0], z[1]);
+      const auto fm = dem::rough_wall_handedness(fib, -1, z[0], z[1]);
+      std::printf("R = %.3f m, |x|/R_c in [%.1f, %.1f): rings Im psi6 %+.3f / %+.3f (|psi6| %.2f, %zu centres), "
+                  "fibonacci %+.3f / %+.3f (|psi6| %.2f)\n",
+                  R, z[0], z[1], m.mean_im, mm.mean_im, m.mean_abs, m.count, f.mean_im, fm.mean_im, f.mean_abs);
+      ASSERT_GT(m.count, 100u);
+      // Mirrored: the hemispheres' handedness is opposite (to rounding).
+      EXPECT_NEAR(m.mean_im, -mm.mean_im, 1e-9);
+      EXPECT_LT(std::fabs(m.mean_im), 0.05) << "R = " << R << " zone " << z[0];
+      // The Fibonacci lattice: where it leans clearly, the same way on both hemispheres, a screw.
+      if (std::fabs(f.mean_im) > 0.3) EXPECT_GT(f.mean_im * fm.mean_im, 0.0) << "R = " << R << " zone " << z[0];
+      fib_worst = std::max(fib_worst, std::fabs(f.mean_im));
+    }
+    EXPECT_GT(fib_worst, 0.4) << "the measure no longer sees the Fibonacci lattice's screw, R = " << R;
   }
 }
 

@@ -106,7 +106,7 @@ SpeciesOf species_by_size(const Case& c) {
 
 // The rough wall at its angle θ (for the pictures: the frames hold the free particles only).
 void add_rough_wall(Particles& p, const Case& c, double theta) {
-  const RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter);
+  const RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter, c.wall_lattice);
   const double cs = std::cos(theta), sn = std::sin(theta);
   for (const Vec3& q : w.centres) p.add_fixed({q.x, cs * q.y - sn * q.z, sn * q.y + cs * q.z}, w.particle_radius, {}, kWall);
 }

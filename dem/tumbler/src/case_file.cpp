@@ -203,13 +203,18 @@ Case parse_case_table(toml::table root, const std::string& source_name, GivenOnC
         wall_node && wall_node->is_string() ? wall_node->as_string()->get() : "";
     c.wall = t.choice("wall", {"smooth", "rough"}) == 1 ? WallKind::rough : WallKind::smooth;
     // d_w belongs to rough walls only; when the wall itself is invalid, d_w is not judged.
-    if (wall_value == "rough")
+    if (wall_value == "rough") {
       c.wall_particle_diameter = from_mm(t.number("wall_particle_d_mm", closed(0.1, 10.0), 2.0));
-    else if (wall_value == "smooth")
-      t.refuse("wall_particle_d_mm",
-               "not allowed for wall = \"smooth\" (remove it, or set wall = \"rough\")");
-    else
+      c.wall_lattice = t.choice("wall_lattice", {"rings", "fibonacci"}, 0) == 1
+                           ? RoughLattice::fibonacci
+                           : RoughLattice::rings;
+    } else if (wall_value == "smooth") {
+      for (const char* key : {"wall_particle_d_mm", "wall_lattice"})
+        t.refuse(key, "not allowed for wall = \"smooth\" (remove it, or set wall = \"rough\")");
+    } else {
       t.skip("wall_particle_d_mm");
+      t.skip("wall_lattice");
+    }
     c.mu_wall = t.number("mu_wall", closed(0.0, 10.0), c.mu_wall);
     t.finish();
   }
@@ -328,8 +333,9 @@ std::string to_toml(const Case& c) {
     << "rpm = " << num(c.rpm) << "\n"
     << "wall = " << (c.wall == WallKind::rough ? "\"rough\"" : "\"smooth\"") << "\n";
   if (c.wall == WallKind::rough)
-    o << "wall_particle_d_mm = " << float_text(mm_value(c.wall_particle_diameter))
-      << "\n";
+    o << "wall_particle_d_mm = " << float_text(mm_value(c.wall_particle_diameter)) << "\n"
+      << "wall_lattice = "
+      << (c.wall_lattice == RoughLattice::fibonacci ? "\"fibonacci\"" : "\"rings\"") << "\n";
   o << "mu_wall = " << num(c.mu_wall) << "\n\n"
     << "[particles]\n"
     << "density = " << num(c.density) << "\n"
@@ -410,7 +416,8 @@ bool same_case(const Case& a, const Case& b) {
   };
   const bool wall_same =
       a.wall == b.wall &&
-      (a.wall == WallKind::smooth || a.wall_particle_diameter == b.wall_particle_diameter);
+      (a.wall == WallKind::smooth ||
+       (a.wall_particle_diameter == b.wall_particle_diameter && a.wall_lattice == b.wall_lattice));
   return a.name == b.name && a.radius == b.radius && a.fill == b.fill && a.rpm == b.rpm &&
          wall_same && a.mu_wall == b.mu_wall && a.density == b.density && a.mu == b.mu &&
          same_species(a.small, b.small) && same_species(a.large, b.large) &&

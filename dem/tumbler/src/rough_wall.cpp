@@ -100,7 +100,7 @@ void relax(std::vector<Vec3>& pts, double rc, double d) {
 }
 }  // namespace
 
-RoughWall make_rough_wall(double R, double dw) {
+RoughWall make_rough_wall(double R, double dw, RoughLattice lattice) {
   if (!(R > 0.0)) throw std::invalid_argument("rough wall: radius must be > 0");
   if (!(dw > 0.0 && dw < R)) throw std::invalid_argument("rough wall: d_w must be in (0, R)");
   RoughWall w;
@@ -108,17 +108,85 @@ RoughWall make_rough_wall(double R, double dw) {
   w.particle_radius = 0.5 * dw;
   w.centre_radius = R + 0.5 * dw;
   const double rc = w.centre_radius;
-  const auto n = static_cast<std::size_t>(
-      std::llround(4.0 * std::numbers::pi * rc * rc / (std::sqrt(3.0) / 2.0 * dw * dw)));
-  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-  w.centres.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double x = 1.0 - 2.0 * (static_cast<double>(k) + 0.5) / static_cast<double>(n);
-    const double s = std::sqrt(1.0 - x * x), phi = golden * static_cast<double>(k);
-    w.centres.push_back(Vec3{x, s * std::cos(phi), s * std::sin(phi)} * rc);
+  if (lattice == RoughLattice::fibonacci) {
+    const auto n = static_cast<std::size_t>(
+        std::llround(4.0 * std::numbers::pi * rc * rc / (std::sqrt(3.0) / 2.0 * dw * dw)));
+    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    w.centres.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = 1.0 - 2.0 * (static_cast<double>(k) + 0.5) / static_cast<double>(n);
+      const double s = std::sqrt(1.0 - x * x), phi = golden * static_cast<double>(k);
+      w.centres.push_back(Vec3{x, s * std::cos(phi), s * std::sin(phi)} * rc);
+    }
+    relax(w.centres, rc, dw);
+    return w;
   }
-  relax(w.centres, rc, dw);
+  // Rings about the rotation axis, a hexagonal layer's spacing apart along the meridian (√3/2 d_w):
+  // K + 1 rings at polar angles kπ/K from +x, K even so that ring K/2 is the equator and ring K - k
+  // is ring k mirrored. Ring k holds ceil(2πρ_k/d_w) centres (spacing at most d_w), odd rings
+  // turned by half a spacing. Neighbouring rings hold different counts, so their offset runs
+  // through every value around a ring: bonds lean both ways alike and the layer has no handedness.
+  auto K = static_cast<long>(std::llround(std::numbers::pi * rc / (std::sqrt(3.0) / 2.0 * dw)));
+  if (K % 2 != 0) ++K;
+  K = std::max(K, 2L);
+  std::vector<Vec3> north;  // rings 0 .. K/2 - 1 (x > 0); the equator is added once
+  std::vector<Vec3> equator;
+  for (long k = 0; k <= K / 2; ++k) {
+    const double alpha = std::numbers::pi * static_cast<double>(k) / static_cast<double>(K);
+    const double rho = rc * std::sin(alpha), x = k == K / 2 ? 0.0 : rc * std::cos(alpha);
+    const long m = k == 0 ? 1 : static_cast<long>(std::ceil(2.0 * std::numbers::pi * rho / dw - 1e-9));
+    const double phase = (k % 2 == 1) ? std::numbers::pi / static_cast<double>(m) : 0.0;
+    for (long j = 0; j < m; ++j) {
+      const double phi = phase + 2.0 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(m);
+      const Vec3 q{x, rho * std::cos(phi), rho * std::sin(phi)};
+      (k == K / 2 ? equator : north).push_back(q);
+    }
+  }
+  w.centres = north;
+  for (const Vec3& q : north) w.centres.push_back({-q.x, q.y, q.z});
+  w.centres.insert(w.centres.end(), equator.begin(), equator.end());
   return w;
+}
+
+Handedness rough_wall_handedness(const RoughWall& w, int hemisphere, double from, double to) {
+  const double dw = 2.0 * w.particle_radius, rc = w.centre_radius;
+  const Grid grid(w.centres, dw);
+  Handedness h;
+  double sum_im = 0.0, sum_abs = 0.0;
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < w.centres.size(); ++i) {
+    const Vec3& p = w.centres[i];
+    const double ax = std::fabs(p.x) / rc;
+    if (p.x == 0.0 || (hemisphere > 0) != (p.x > 0.0) || ax < from || ax >= to) continue;
+    const Vec3 r = p / norm(p);
+    Vec3 e_motion = cross(Vec3{1.0, 0.0, 0.0}, r);  // the wall's velocity direction at p
+    const double len = norm(e_motion);
+    if (len < 1e-3) continue;                         // at the pole the direction is undefined
+    e_motion = e_motion / len;
+    const Vec3 e_axial = cross(r, e_motion);          // tangent, towards +x
+    grid.within(p, 1.25 * dw, near);
+    double re = 0.0, im = 0.0;
+    int bonds = 0;
+    for (std::size_t j : near) {
+      if (j == i) continue;
+      const Vec3 b = w.centres[j] - p;
+      const double theta = std::atan2(dot(b, e_axial), dot(b, e_motion));
+      re += std::cos(6.0 * theta);
+      im += std::sin(6.0 * theta);
+      ++bonds;
+    }
+    if (bonds == 0) continue;
+    re /= bonds;
+    im /= bonds;
+    sum_im += im;
+    sum_abs += std::hypot(re, im);
+    ++h.count;
+  }
+  if (h.count > 0) {
+    h.mean_im = sum_im / static_cast<double>(h.count);
+    h.mean_abs = sum_abs / static_cast<double>(h.count);
+  }
+  return h;
 }
 
 RoughWallStats rough_wall_stats(const RoughWall& w, std::size_t samples, unsigned seed) {

@@ -45,7 +45,7 @@ Simulation build_scene(const Case& c, Particles bed) {
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bed.x[a] < bed.x[b]; });
   bed.permute(order);
   if (c.wall == WallKind::rough) {
-    RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter);
+    RoughWall w = make_rough_wall(c.radius, c.wall_particle_diameter, c.wall_lattice);
     refuse_leaky_wall(c, rough_wall_stats(w));
     std::stable_sort(w.centres.begin(), w.centres.end(), [](const Vec3& a, const Vec3& b) { return a.x < b.x; });
     for (const Vec3& q : w.centres) bed.add_fixed(q, w.particle_radius, {}, kWall);
@@ -279,8 +279,9 @@ std::string describe_scene(const Case& c, const Simulation& sim) {
   o << line;
   if (c.wall == WallKind::rough) {
     std::snprintf(line, sizeof line,
-                  "  rough wall: %zu fixed particles d_w = %.4g mm, centres at R + d_w/2 = %.5g m\n", nw,
-                  c.wall_particle_diameter * 1e3, c.radius + 0.5 * c.wall_particle_diameter);
+                  "  rough wall: %zu fixed particles d_w = %.4g mm, centres at R + d_w/2 = %.5g m, %s lattice\n", nw,
+                  c.wall_particle_diameter * 1e3, c.radius + 0.5 * c.wall_particle_diameter,
+                  c.wall_lattice == RoughLattice::fibonacci ? "Fibonacci (chiral)" : "ring");
     o << line;
     const RoughWallStats st = rough_wall_stats_of(c, sim);
     std::snprintf(line, sizeof line,

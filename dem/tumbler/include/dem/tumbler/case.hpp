@@ -3,6 +3,7 @@
 // derived quantities (k_n, γ_n per pair class, Δt, particle counts) are computed from it.
 #pragma once
 
+#include "dem/tumbler/rough_wall.hpp"
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,7 @@ struct Case {
   double rpm = 15.0;             // rotation speed about +x
   WallKind wall = WallKind::smooth;
   double wall_particle_diameter = 2e-3;  // d_w [m] (wall_particle_d_mm), rough walls only
+  RoughLattice wall_lattice = RoughLattice::rings;  // (wall_lattice), rough walls only
   double mu_wall = 0.7;          // particle-wall friction
   // [particles]
   double density = 1308.0;       // kg/m³

@@ -17,10 +17,30 @@ struct RoughWall {
   std::vector<Vec3> centres;
 };
 
-// Centres on a Fibonacci lattice, N = round(4π R_c² / ((√3/2) d_w²)), the count of a hexagonal
-// packing of touching spheres on that area, then relaxed (pairs closer than d_w pushed apart
-// along the sphere): a jammed layer, mean nearest-neighbour spacing 0.91-0.92 d_w (tests/scene).
-RoughWall make_rough_wall(double inner_radius, double wall_particle_diameter);
+// How the centres are laid out (case key tumbler.wall_lattice):
+// - rings (the default): rings about the rotation axis, a hexagonal layer's spacing apart, the
+//   layer exactly symmetric under x -> -x as the tumbler is, and without handedness.
+// - fibonacci: the wall of runs before the key existed. N = round(4π R_c² / ((√3/2) d_w²)) centres
+//   (a hexagonal packing's count) on a Fibonacci lattice about the axis, relaxed (pairs closer
+//   than d_w pushed apart along the sphere). Its hexagonal rows lean the same way on both
+//   hemispheres: a screw about the axis it turns on (tests/scene, RoughWall.*Screw*;
+//   docs/tumbler-scene.md, "Rough wall").
+// Both: neighbours at 0.87-1 d_w, no hole a flowing particle passes (tests/scene). Deterministic.
+enum class RoughLattice { rings, fibonacci };
+
+RoughWall make_rough_wall(double inner_radius, double wall_particle_diameter,
+                          RoughLattice lattice = RoughLattice::rings);
+
+// Local handedness of the layer: per centre, ψ6 = mean of exp(6iθ) over its neighbours within
+// 1.25 d_w, θ the bond's angle on the tangent plane from the direction of the wall's motion about
+// x (towards +x positive). Im ψ6 changes sign under x -> -x: a layer whose mean Im ψ6 has the same
+// sign on both hemispheres is a screw. Returned: mean Im ψ6 and mean |ψ6| of the centres whose
+// |x|/R_c lies in [from, to) on the hemisphere of the given sign (+1 or -1; x = 0 is in neither).
+struct Handedness {
+  double mean_im = 0.0, mean_abs = 0.0;
+  std::size_t count = 0;
+};
+Handedness rough_wall_handedness(const RoughWall& w, int hemisphere, double from, double to);
 
 struct RoughWallStats {
   std::size_t count = 0;
