@@ -123,7 +123,9 @@ class Run:
         if name.endswith(".partial"):
             name = name[:-len(".partial")]
         self.stem = name[:-3] if name.endswith(".h5") else os.path.splitext(name)[0]
-        self.drift_groups = sorted((g for g in self.groups if g == "drift" or g.startswith("drift_")),
+        # The x-only tables (/drift_state has several rows per x, one per composition bin).
+        self.drift_groups = sorted((g for g in self.groups
+                                    if g == "drift" or (g.startswith("drift_") and g != "drift_state")),
                                    key=lambda g: (g != "drift", g != "drift_early", g != "drift_late", g))
         self._snapshot_times = None
 

@@ -65,6 +65,7 @@ const Table kDrift = {
     {"n_large", {"1", "passes of large particles counted in the bin"}},
     {"se_dx_small_m", {"m", "standard error of mean_dx_small_m"}},
     {"se_dx_large_m", {"m", "standard error of mean_dx_large_m"}},
+    {"c_large", {"1", "drift_state: centre of the bin of the large-particle share of the axial profile at the pass's entry x"}},
 };
 const Table kStarts = {
     {"point", {"1", "start point: 0-3 at x = 0, 0.2R, 0.4R, 0.6R (4-7 the same, halfway up the chord)"}},

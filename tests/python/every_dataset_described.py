@@ -4,7 +4,7 @@
 - every dataset carries a non-empty `units` and `description` (h5/src/vocabulary.cpp);
 - every string attribute is variable-length UTF-8;
 - a DEM run file (`--run`) has every group its summary names, empty with a count when there is
-  nothing (/drift, /drift_early, /drift_late with `passes`; /trajectories, /trajectory_starts
+  nothing (/drift, /drift_early, /drift_late, /drift_state with `passes`; /trajectories, /trajectory_starts
   with `started`), a snapshot and a profile at t = 0 and at the end of its series;
 - a reduced-model prediction (`--prediction`) uses the run file's names for the same things
   (/series/time, /series/segregation_index, /profiles/NNNNNN/{x, c_small, c_large}) with the
@@ -60,7 +60,7 @@ def profile_times(f):
 def check_run(path):
     with h5py.File(path, "r") as f:
         units = check_described(f, path)
-        for group, count in (("drift", "passes"), ("drift_early", "passes"), ("drift_late", "passes"),
+        for group, count in (("drift", "passes"), ("drift_early", "passes"), ("drift_late", "passes"), ("drift_state", "passes"),
                              ("trajectories", "started"), ("trajectory_starts", "started")):
             if group not in f:
                 fault("%s: no /%s (an empty group with %s = 0 is expected when there is nothing)" % (path, group, count))

@@ -510,7 +510,7 @@ def test_real(folder, files):
 
     def drift_matches_file_se():
         with h5py.File(run, "r") as f:
-            tables = sorted(g for g in f if g == "drift" or g.startswith("drift_"))
+            tables = sorted(g for g in f if g == "drift" or (g.startswith("drift_") and g != "drift_state"))
             se = {g: {sp: f[g]["se_dx_%s_m" % sp][()] * 1e3 for sp in ("small", "large")} for g in tables}
         fig, _ = tp.figure_drift(tp.Run(run, False))
         assert [ax.get_title().split(":")[0] for ax in fig.axes][0] == "all passes"

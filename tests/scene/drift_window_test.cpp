@@ -2,7 +2,9 @@
 // prescribed drift changes at t = 6 s: the early window (entries in 2–6 s) must return the early
 // drift and the late one the late drift; the whole-run table mixes both. The tracker's checkpoint
 // (with its windows) must continue exactly, and one written before windows existed must load with
-// the windows marked as not recorded.
+// the windows marked as not recorded. The drift by state: synthetic drift that follows the local
+// composition must come back per composition bin, and its checkpoint section must continue
+// exactly or, absent, load as not recorded.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,7 +27,25 @@ constexpr double kOmega = 1.5707963, kR = 0.035;
 struct Field {
   double bed = 0.3, flow = 0.1, h = 0.3e-3, t_change = 6.0;
   double before[2] = {0.4e-3, -0.3e-3}, after[2] = {-0.5e-3, 0.6e-3};  // small, large
+  // by_state: the drift depends on the side of the entry instead of the time, as it would on a
+  // composition c_large = 0.1 for x < 0 and 0.9 for x > 0 (step_profile()).
+  bool by_state = false;
+  double poor[2] = {0.7e-3, -0.2e-3}, rich[2] = {-0.4e-3, 0.5e-3};
 };
+
+// The composition the by_state field's drift follows, on planes 0.35 mm apart, stepping at x = 0.
+void step_profile(dem::PassTracker& t) {
+  std::vector<double> x, c;
+  for (int k = 0; k <= 200; ++k) {
+    if (k == 100) {  // a sharp step: the planes just below and at x = 0
+      x.push_back(-1e-9);
+      c.push_back(0.1);
+    }
+    x.push_back(-kR + 2 * kR * k / 200.0);
+    c.push_back(x.back() < 0 ? 0.1 : 0.9);
+  }
+  t.set_composition(x, c);
+}
 
 class Driver {
  public:
@@ -35,6 +55,7 @@ class Driver {
       phase_.push_back(0.5 * (1 + u_(rng_)) * (f.bed + f.flow));
       x0_.push_back(p_.x.back());
       x1_.push_back(p_.x.back());
+      start_.push_back(0);
     }
   }
   // Advances to step k (t = k dt) and lets the tracker observe.
@@ -47,11 +68,17 @@ class Driver {
       Vec3 v{0.0, -kOmega * r.z, kOmega * r.y};
       if (tau >= f_.bed) {
         if (tau - dt < f_.bed) {
+          start_[i] = k;
           x0_[i] = p_.x[i];
-          x1_[i] = p_.x[i] + (t < f_.t_change ? f_.before[sp] : f_.after[sp]) + f_.h * u_(rng_);
+          const double a = f_.by_state ? (p_.x[i] < 0 ? f_.poor[sp] : f_.rich[sp])
+                                       : (t < f_.t_change ? f_.before[sp] : f_.after[sp]);
+          x1_[i] = p_.x[i] + a + f_.h * u_(rng_);
         }
         v.y -= 0.1;
-        p_.x[i] = x0_[i] + (x1_[i] - x0_[i]) * std::min(1.0, (tau - f_.bed + dt) / f_.flow);
+        // From the entry's position on, in whole steps (the tracker sees the entry at x0 and the
+        // next one at x1: the pass's drift is exactly a plus the noise).
+        const double flow_steps = std::floor(f_.flow / dt) - 1.0;
+        p_.x[i] = x0_[i] + (x1_[i] - x0_[i]) * std::min(1.0, static_cast<double>(k - start_[i]) / flow_steps);
       }
       p_.set_velocity(i, v);
     }
@@ -66,6 +93,7 @@ class Driver {
   std::uniform_real_distribution<double> u_;
   dem::Particles p_;
   std::vector<double> phase_, x0_, x1_;
+  std::vector<long> start_;  // the step of the current flowing phase's entry
 };
 
 dem::PassTracker make_tracker(std::size_t n) {
@@ -178,9 +206,11 @@ TEST(DriftWindows, CheckpointFromBeforeWindowsLoadsWithoutThem) {
   for (long k = 0; k < 500; ++k) d.step(k, old);
   std::stringstream full;
   old.save(full);
-  // Strip the windows section (tag, count 0, recorded flag) the current save appended.
+  // Strip the windows section and everything after it (the drift by state): cut at its tag.
   std::string bytes = full.str();
-  bytes.resize(bytes.size() - 8 - 8 - 1);
+  const auto at = bytes.find("DRTWINW1");
+  ASSERT_NE(at, std::string::npos);
+  bytes.resize(at);
   const std::uint64_t next = 0x1234567812345678ULL;
   std::stringstream legacy;
   legacy.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -188,8 +218,98 @@ TEST(DriftWindows, CheckpointFromBeforeWindowsLoadsWithoutThem) {
   dem::PassTracker loaded = make_tracker(0);
   loaded.load(legacy);
   EXPECT_FALSE(loaded.windows_recorded());
+  EXPECT_FALSE(loaded.state_recorded());
   EXPECT_EQ(loaded.passes(), old.passes());
   std::uint64_t after = 0;
   dem::binary::get(legacy, after);
   EXPECT_EQ(after, next);  // the stream is left at the next section
+}
+
+TEST(DriftByState, EachCompositionBinReturnsTheDriftOfItsEntries) {
+  Field f;
+  f.by_state = true;
+  const int n = 3000;
+  Driver d(f, n, 17);
+  dem::PassTracker tracker = make_tracker(n);
+  for (long k = 0; k < 1000; ++k) d.step(k, tracker);  // 2 s without a profile: not in the state table
+  const std::uint64_t before = tracker.passes();
+  EXPECT_EQ(tracker.state_passes(), 0u);
+  step_profile(tracker);
+  for (long k = 1000; k < 4500; ++k) d.step(k, tracker);
+  const auto st = tracker.state_table(20);
+  int poor = 0, rich = 0;
+  for (std::size_t r = 0; r < st.c_large.size(); ++r) {
+    const bool is_poor = st.c_large[r] == 0.1, is_rich = st.c_large[r] == 0.9;
+    // c = 0.1 is bin 0 (centre 0.1) and 0.9 bin 4 (centre 0.9); the step's neighbourhood (one
+    // plane wide) falls in between and gives too few passes for a row.
+    ASSERT_TRUE(is_poor || is_rich) << st.c_large[r];
+    EXPECT_EQ(is_poor, st.drift.x_m[r] < 0) << st.drift.x_m[r];
+    poor += is_poor;
+    rich += is_rich;
+    for (int sp = 0; sp < 2; ++sp) {
+      const double want = is_poor ? f.poor[sp] : f.rich[sp];
+      const double got = sp ? st.drift.mean_dx_large_m[r] : st.drift.mean_dx_small_m[r];
+      const double se = sp ? st.drift.se_dx_large_m[r] : st.drift.se_dx_small_m[r];
+      EXPECT_NEAR(got, want, 4 * se + 1e-12) << sp << " x = " << st.drift.x_m[r];
+    }
+  }
+  EXPECT_GE(poor, 3);
+  EXPECT_GE(rich, 3);
+  // Every pass entered after the profile counts: the passes opened before it do not.
+  EXPECT_GT(tracker.state_passes(), 0u);
+  EXPECT_LE(tracker.state_passes(), tracker.passes() - before);
+  EXPECT_GT(tracker.state_passes(), (tracker.passes() - before) * 9 / 10);
+}
+
+TEST(DriftByState, CheckpointContinuesExactlyAndAnOlderOneLoadsWithoutIt) {
+  Field f;
+  f.by_state = true;
+  const int n = 400;
+  Driver d1(f, n, 9);
+  dem::PassTracker uninterrupted = make_tracker(n);
+  step_profile(uninterrupted);
+  std::stringstream ckpt;
+  std::optional<Driver> saved_driver;
+  const long stop = 1700;
+  for (long k = 0; k < 4000; ++k) {
+    d1.step(k, uninterrupted);
+    if (k == stop) {
+      uninterrupted.save(ckpt);
+      saved_driver.emplace(d1);
+    }
+  }
+  const std::string bytes = ckpt.str();
+  dem::PassTracker resumed = make_tracker(0);
+  resumed.load(ckpt);
+  EXPECT_TRUE(resumed.state_recorded());
+  for (long k = stop + 1; k < 4000; ++k) saved_driver->step(k, resumed);
+  const auto a = uninterrupted.state_table(1), b = resumed.state_table(1);
+  ASSERT_EQ(a.c_large.size(), b.c_large.size());
+  ASSERT_GT(a.c_large.size(), 0u);
+  for (std::size_t r = 0; r < a.c_large.size(); ++r) {
+    EXPECT_EQ(a.c_large[r], b.c_large[r]);
+    EXPECT_EQ(a.drift.x_m[r], b.drift.x_m[r]);
+    EXPECT_EQ(a.drift.mean_dx_small_m[r], b.drift.mean_dx_small_m[r]);  // bit for bit
+    EXPECT_EQ(a.drift.var_dx_large_m2[r], b.drift.var_dx_large_m2[r]);
+    EXPECT_EQ(a.drift.n_large[r], b.drift.n_large[r]);
+  }
+  EXPECT_EQ(uninterrupted.state_passes(), resumed.state_passes());
+  // A checkpoint from before the state table (cut at its tag): windows load, the state table is
+  // marked as not recorded, and the stream is left at the next section.
+  const auto at = bytes.find("DRTSTAT1");
+  ASSERT_NE(at, std::string::npos);
+  std::stringstream legacy;
+  legacy.write(bytes.data(), static_cast<std::streamsize>(at));
+  const std::uint64_t next = 0x1234567812345678ULL;
+  dem::binary::put(legacy, next);
+  dem::PassTracker loaded = make_tracker(0);
+  loaded.load(legacy);
+  EXPECT_TRUE(loaded.windows_recorded());
+  EXPECT_FALSE(loaded.state_recorded());
+  std::uint64_t after = 0;
+  dem::binary::get(legacy, after);
+  EXPECT_EQ(after, next);
+  // The resumed tracker observes on: its entry compositions were reset to unknown, not left short.
+  Driver d2(f, n, 9);
+  for (long k = 0; k < 50; ++k) d2.step(k, loaded);
 }

@@ -23,7 +23,7 @@ import h5py
 import numpy as np
 a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
 compared = 0
-for group in ("series", "drift", "drift_early", "drift_late", "trajectories", "trajectory_starts"):
+for group in ("series", "drift", "drift_early", "drift_late", "drift_state", "trajectories", "trajectory_starts"):
     for name in a[group]:
         x, y = a[group][name][()], b[group][name][()]
         if x.shape != y.shape or not np.array_equal(x, y, equal_nan=True):

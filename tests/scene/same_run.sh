@@ -7,7 +7,7 @@ a=$1 b=$2 what=$3
 diff_out=$(mktemp)
 trap 'rm -f "$diff_out"' EXIT
 groups=(/series /snapshots /profiles)
-for g in /drift /drift_early /drift_late /trajectories /trajectory_starts; do
+for g in /drift /drift_early /drift_late /drift_state /trajectories /trajectory_starts; do
   h5ls "$a/${g#/}" > /dev/null 2>&1 && groups+=("$g")
 done
 for group in "${groups[@]}"; do

@@ -60,7 +60,7 @@ import sys
 import h5py
 import numpy as np
 a, b = (h5py.File(p, "r") for p in sys.argv[1:3])
-for group in ("series", "drift", "drift_early", "drift_late"):
+for group in ("series", "drift", "drift_early", "drift_late", "drift_state"):
     for name in a[group]:
         if not np.array_equal(a[group][name][()], b[group][name][()], equal_nan=True):
             sys.exit(f"FAIL: {sys.argv[2]}: /{group}/{name} differs from the run without Slurm")

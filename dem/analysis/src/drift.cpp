@@ -1,5 +1,6 @@
 #include "dem/analysis/drift.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,10 +21,28 @@ bool departs_from_rotation(const Vec3& r, const Vec3& v, double omega, double sp
 }
 
 PassTracker::PassTracker(std::size_t n, double x_min, double x_max, int bins, PassCriterion c)
-    : flowing_(n, 0), entry_x_(n, NAN), entry_t_(n, NAN), x_min_(x_min), x_max_(x_max), bins_(bins), c_(c) {
+    : flowing_(n, 0), entry_x_(n, NAN), entry_t_(n, NAN), entry_c_(n, NAN), x_min_(x_min), x_max_(x_max), bins_(bins), c_(c) {
   if (!(x_max > x_min) || bins < 1) throw std::invalid_argument("PassTracker: need x_max > x_min and bins >= 1");
   if (!(c.enter > c.leave && c.leave >= 0)) throw std::invalid_argument("PassTracker: need enter > leave >= 0");
   for (auto& a : acc_) a.assign(static_cast<std::size_t>(bins), {});
+  for (auto& a : state_acc_) a.assign(static_cast<std::size_t>(bins * kStateBins), {});
+}
+
+void PassTracker::set_composition(std::vector<double> x, std::vector<double> c_large) {
+  if (x.size() != c_large.size()) throw std::invalid_argument("PassTracker::set_composition: sizes differ");
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (!(x[k] > x[k - 1])) throw std::invalid_argument("PassTracker::set_composition: x must ascend");
+  comp_x_ = std::move(x);
+  comp_c_ = std::move(c_large);
+}
+
+double PassTracker::composition_at(double x) const {
+  if (comp_x_.empty() || x < comp_x_.front() || x > comp_x_.back()) return NAN;
+  const auto hi = static_cast<std::size_t>(std::upper_bound(comp_x_.begin(), comp_x_.end(), x) - comp_x_.begin());
+  if (hi >= comp_x_.size()) return comp_c_.back();
+  const std::size_t lo = hi - 1;
+  const double u = (x - comp_x_[lo]) / (comp_x_[hi] - comp_x_[lo]);
+  return comp_c_[lo] + u * (comp_c_[hi] - comp_c_[lo]);  // NaN where a plane holds no particle
 }
 
 void PassTracker::observe(double t, const Particles& p, double omega) {
@@ -56,6 +75,11 @@ void PassTracker::observe(double t, const Particles& p, double omega) {
         };
         add(acc_[sp][static_cast<std::size_t>(b)]);
         ++passes_;
+        if (const double ce = entry_c_[i]; ce >= 0.0 && ce <= 1.0) {
+          const int cb = std::min(kStateBins - 1, static_cast<int>(ce * kStateBins));
+          add(state_acc_[sp][static_cast<std::size_t>(b * kStateBins + cb)]);
+          ++state_passes_;
+        }
         for (std::size_t wi = 0; wi < windows_.size(); ++wi)
           if (entry_t_[i] >= windows_[wi].from && entry_t_[i] < windows_[wi].to) {
             add(win_[wi].acc[sp][static_cast<std::size_t>(b)]);
@@ -65,6 +89,7 @@ void PassTracker::observe(double t, const Particles& p, double omega) {
     }
     entry_x_[i] = r.x;
     entry_t_[i] = t;
+    entry_c_[i] = composition_at(r.x);
   }
 }
 
@@ -78,6 +103,7 @@ void PassTracker::permute(const std::vector<std::size_t>& order) {
   apply(flowing_);
   apply(entry_x_);
   apply(entry_t_);
+  apply(entry_c_);
 }
 
 std::size_t PassTracker::in_layer() const {
@@ -135,12 +161,40 @@ DriftColumns PassTracker::columns(const std::vector<Acc> (&acc)[2], double x_min
   return d;
 }
 
+PassTracker::StateColumns PassTracker::state_table(std::size_t min_count) const {
+  StateColumns out;
+  const double cw = 1.0 / kStateBins;
+  for (int cb = 0; cb < kStateBins; ++cb) {
+    // The x-only table's columns, for the passes of one composition bin.
+    std::vector<Acc> one[2];
+    for (int sp = 0; sp < 2; ++sp)
+      for (int b = 0; b < bins_; ++b) one[sp].push_back(state_acc_[sp][static_cast<std::size_t>(b * kStateBins + cb)]);
+    const DriftColumns d = columns(one, x_min_, x_max_, bins_, min_count);
+    for (std::size_t r = 0; r < d.x_m.size(); ++r) out.c_large.push_back((cb + 0.5) * cw);
+    const auto append = [](std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); };
+    append(out.drift.x_m, d.x_m);
+    append(out.drift.mean_dx_small_m, d.mean_dx_small_m);
+    append(out.drift.mean_dx_large_m, d.mean_dx_large_m);
+    append(out.drift.var_dx_small_m2, d.var_dx_small_m2);
+    append(out.drift.var_dx_large_m2, d.var_dx_large_m2);
+    append(out.drift.pass_period_s, d.pass_period_s);
+    append(out.drift.pass_period_small_s, d.pass_period_small_s);
+    append(out.drift.pass_period_large_s, d.pass_period_large_s);
+    append(out.drift.n_small, d.n_small);
+    append(out.drift.n_large, d.n_large);
+    append(out.drift.se_dx_small_m, d.se_dx_small_m);
+    append(out.drift.se_dx_large_m, d.se_dx_large_m);
+  }
+  return out;
+}
+
 using binary::get;
 using binary::get_vec;
 using binary::put;
 using binary::put_vec;
 
 constexpr std::uint64_t kWindowsTag = 0x31574e4957545244ULL;  // "DRTWINW1"
+constexpr std::uint64_t kStateTag = 0x3154415453545244ULL;    // "DRTSTAT1"
 
 void PassTracker::save(std::ostream& o) const {
   put_vec(o, flowing_);
@@ -161,6 +215,15 @@ void PassTracker::save(std::ostream& o) const {
     put(o, win_[w].passes);
   }
   put(o, windows_recorded_);
+  // The drift by state: optional too.
+  put(o, kStateTag);
+  put_vec(o, entry_c_);
+  put_vec(o, state_acc_[0]);
+  put_vec(o, state_acc_[1]);
+  put_vec(o, comp_x_);
+  put_vec(o, comp_c_);
+  put(o, state_passes_);
+  put(o, state_recorded_);
 }
 
 void PassTracker::load(std::istream& in) {
@@ -174,8 +237,14 @@ void PassTracker::load(std::istream& in) {
   if (acc_[0].size() != static_cast<std::size_t>(bins_) || acc_[1].size() != static_cast<std::size_t>(bins_))
     throw CheckpointError(CheckpointFault::foreign, "checkpoint: drift tracker does not match the case");
   if (entry_x_.size() != flowing_.size() || entry_t_.size() != flowing_.size()) binary::corrupt("drift tracker arrays");
+  // Sections a checkpoint may lack: their statistics would miss the passes before the resume.
+  const auto no_state_section = [&] {
+    state_recorded_ = false;
+    entry_c_.assign(flowing_.size(), NAN);
+  };
   if (!binary::take_tag(in, kWindowsTag)) {
     windows_recorded_ = false;  // written before windows existed
+    no_state_section();
     return;
   }
   std::uint64_t n = 0;
@@ -196,16 +265,37 @@ void PassTracker::load(std::istream& in) {
       throw CheckpointError(CheckpointFault::foreign, "checkpoint: drift window " + windows_[w].name + " does not match the case");
   }
   binary::get_flag(in, windows_recorded_);
+  if (!binary::take_tag(in, kStateTag)) {  // written before the state table existed
+    no_state_section();
+    return;
+  }
+  get_vec(in, entry_c_);
+  get_vec(in, state_acc_[0]);
+  get_vec(in, state_acc_[1]);
+  get_vec(in, comp_x_);
+  get_vec(in, comp_c_);
+  get(in, state_passes_);
+  binary::get_flag(in, state_recorded_);
+  const auto cells = static_cast<std::size_t>(bins_ * kStateBins);
+  if (state_acc_[0].size() != cells || state_acc_[1].size() != cells)
+    throw CheckpointError(CheckpointFault::foreign, "checkpoint: drift-by-state table does not match the case");
+  if (entry_c_.size() != flowing_.size() || comp_x_.size() != comp_c_.size()) binary::corrupt("drift tracker state arrays");
 }
 
-void write_drift_csv(const std::string& path, const DriftColumns& d) {
+namespace {
+// Rows of a drift table, optionally after a first column (the state table's c_large).
+void write_rows(const std::string& path, const DriftColumns& d, const std::vector<double>* first) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp);
     if (!f) throw std::runtime_error("cannot write " + tmp);
-    f << kDriftCsvHeader << "\n";
+    f << (first ? "c_large," : "") << kDriftCsvHeader << "\n";
     char line[512];
     for (std::size_t k = 0; k < d.x_m.size(); ++k) {
+      if (first) {
+        std::snprintf(line, sizeof line, "%.10g,", (*first)[k]);
+        f << line;
+      }
       std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.0f,%.0f\n",
                     d.x_m[k], d.mean_dx_small_m[k], d.mean_dx_large_m[k], d.var_dx_small_m2[k],
                     d.var_dx_large_m2[k], d.pass_period_s[k], d.pass_period_small_s[k],
@@ -215,6 +305,13 @@ void write_drift_csv(const std::string& path, const DriftColumns& d) {
     if (!f) throw std::runtime_error("writing " + tmp + " failed");
   }
   std::filesystem::rename(tmp, path);
+}
+}  // namespace
+
+void write_drift_csv(const std::string& path, const DriftColumns& d) { write_rows(path, d, nullptr); }
+
+void write_state_csv(const std::string& path, const PassTracker::StateColumns& s) {
+  write_rows(path, s.drift, &s.c_large);
 }
 
 }  // namespace dem

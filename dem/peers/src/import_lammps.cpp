@@ -54,7 +54,7 @@ std::vector<std::string> side_outputs(const std::string& h5, double rpm) {
   const std::string b = base_of(h5);
   std::vector<std::string> out;
   for (const char* s : {"_surface.png", "_section.png", "_index.png", "_profiles.png", "_trajectories_top.png",
-                        "_trajectories_side.png", "_drift.csv"})
+                        "_trajectories_side.png", "_drift.csv", "_drift_state.csv"})
     out.push_back(b + s);
   for (const auto& w : standard_windows(rpm)) out.push_back(b + "_" + w.name + ".csv");
   return out;
@@ -129,6 +129,7 @@ class Import {
   void write_profile(std::uint64_t k, const Particles& p) {
     const auto prof = axial_profile(p, planes_);
     file_->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
+    tracker_->set_composition(prof.x, prof.c_large);
   }
 
   const ImportLammpsOptions& o_;
@@ -303,6 +304,7 @@ void Import::finish(std::uint64_t k_end, const Particles& p, bool processed) {
     file_->write_table(win.name, drift_columns(d), {{"passes", static_cast<std::int64_t>(tracker_->window_passes(w))}});
     if (!d.x_m.empty()) write_drift_csv(b + "_" + win.name + ".csv", d);
   }
+  write_state_drift(*file_, *tracker_, b);
   const std::vector<AveragedTrajectory> trajectories = traj_->result();
   for (const auto& a : trajectories) s.trajectories += static_cast<std::uint64_t>(a.started);
   const Attributes started{{"started", static_cast<std::int64_t>(s.trajectories)}};

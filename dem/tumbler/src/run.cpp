@@ -100,7 +100,7 @@ std::vector<std::string> side_outputs(const std::string& h5, double rpm) {
   const std::string b = base_of(h5);
   std::vector<std::string> out;
   for (const char* suffix : {"_surface.png", "_section.png", "_index.png", "_profiles.png", "_trajectories_top.png",
-                             "_trajectories_side.png", "_drift.csv"})
+                             "_trajectories_side.png", "_drift.csv", "_drift_state.csv"})
     out.push_back(b + suffix);
   for (const auto& w : standard_windows(rpm)) out.push_back(b + "_" + w.name + ".csv");
   return out;
@@ -591,6 +591,7 @@ bool CaseRun::rotate() {
   const auto write_profile = [&](std::uint64_t k) {
     const auto prof = axial_profile(S.particles(), planes_);
     file_->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
+    tracker_.set_composition(prof.x, prof.c_large);  // the local state later entries are binned by
   };
   const auto write_snapshot = [&](std::uint64_t k) {  // in original-id order: the snapshots keep their layout
     file_->write_snapshot(S.steps(), tk(k), S.resorts() ? S.particles_by_id() : S.particles(), free_particles_only());
@@ -678,6 +679,9 @@ void CaseRun::save_stopped() {
     for (std::size_t w = 0; w < tracker_.windows().size(); ++w)
       if (const DriftColumns d = tracker_.window_table(w); !d.x_m.empty())
         write_drift_csv(base_of(o_.output) + "_" + tracker_.windows()[w].name + ".csv", d);
+  if (tracker_.state_recorded())
+    if (const auto st = tracker_.state_table(); !st.c_large.empty())
+      write_state_csv(base_of(o_.output) + "_drift_state.csv", st);
   log_ << "stopped after " << since_start() << " s wall at t = " << tk(sim_->steps() - st_.rotation_step0)
        << " s; resume with --resume\n";
 }
@@ -738,6 +742,7 @@ void CaseRun::write_outputs(const std::vector<double>& t) {
       if (!d.x_m.empty()) write_drift_csv(base_of(o_.output) + "_" + win.name + ".csv", d);
     }
   }
+  write_state_drift(*file_, tracker_, base_of(o_.output));  // /drift_state (docs/tumbler-scene.md)
   // Averaged trajectories: /trajectories, /trajectory_starts and the two views.
   std::vector<AveragedTrajectory> trajectories;
   if (traj_.recorded()) trajectories = traj_.result();

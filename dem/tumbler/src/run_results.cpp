@@ -68,4 +68,14 @@ Columns drift_columns(const DriftColumns& d) {
           {"se_dx_small_m", d.se_dx_small_m}, {"se_dx_large_m", d.se_dx_large_m}};
 }
 
+void write_state_drift(RunFile& file, const PassTracker& tracker, const std::string& base) {
+  const bool recorded = tracker.state_recorded();
+  const PassTracker::StateColumns st = recorded ? tracker.state_table() : PassTracker::StateColumns{};
+  Columns cols = drift_columns(st.drift);
+  cols["c_large"] = st.c_large;
+  file.write_table("drift_state", cols, {{"passes", static_cast<std::int64_t>(recorded ? tracker.state_passes() : 0)}});
+  if (!recorded) file.set_attribute("drift_state", std::string("not recorded: resumed from a checkpoint that predates it"));
+  else if (!st.c_large.empty()) write_state_csv(base + "_drift_state.csv", st);
+}
+
 }  // namespace dem

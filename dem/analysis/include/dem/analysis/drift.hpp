@@ -66,6 +66,20 @@ class PassTracker {
   // False after loading a checkpoint written before windows existed: their statistics would miss
   // the passes before the resume, so they are not reported.
   bool windows_recorded() const { return windows_recorded_; }
+  // Drift by state: every pass is also binned by the local share of large particles at its entry
+  // x, read (linearly interpolated) from the latest axial profile given here (x ascending; call
+  // it whenever the run computes one). A pass whose entry saw no profile is not counted there.
+  // The table has kStateBins bins of c_large in [0, 1] for each x bin.
+  static constexpr int kStateBins = 5;
+  void set_composition(std::vector<double> x, std::vector<double> c_large);
+  struct StateColumns {
+    std::vector<double> c_large;  // the bin's centre, one per row
+    DriftColumns drift;           // the rows' x and statistics, as the x-only table's
+  };
+  StateColumns state_table(std::size_t min_count = 5) const;
+  std::uint64_t state_passes() const { return state_passes_; }
+  // False after loading a checkpoint written before the state table existed.
+  bool state_recorded() const { return state_recorded_; }
   std::size_t in_layer() const;  // particles currently in the flowing layer
   std::size_t particles() const { return flowing_.size(); }
   // The particles were reordered (Simulation::reorder): entry k takes old entry order[k].
@@ -88,6 +102,12 @@ class PassTracker {
   std::vector<EntryWindow> windows_;
   std::vector<WindowAcc> win_;
   bool windows_recorded_ = true;
+  std::vector<double> entry_c_;              // c_large at the entry, NaN when unknown
+  std::vector<Acc> state_acc_[2];            // per species, per (x bin, c bin): x bin * kStateBins + c bin
+  std::vector<double> comp_x_, comp_c_;      // the latest profile
+  std::uint64_t state_passes_ = 0;
+  bool state_recorded_ = true;
+  double composition_at(double x) const;
   static DriftColumns columns(const std::vector<Acc> (&acc)[2], double x_min, double x_max,
                               int bins, std::size_t min_count);
   double x_min_, x_max_;
@@ -102,5 +122,7 @@ inline constexpr const char* kDriftCsvHeader =
     "x_m,mean_dx_small_m,mean_dx_large_m,var_dx_small_m2,var_dx_large_m2,pass_period_s,"
     "pass_period_small_s,pass_period_large_s,n_small,n_large";
 void write_drift_csv(const std::string& path, const DriftColumns& d);
+// The drift by state: the same columns after a first one, c_large.
+void write_state_csv(const std::string& path, const PassTracker::StateColumns& s);
 
 }  // namespace dem

@@ -19,5 +19,9 @@ void summarise_series(RunSummary& s, const Columns& series, const Case& c);
 Attributes result_attributes(const RunSummary& s);
 // A drift table as run-file columns (/drift, /drift_early, /drift_late).
 Columns drift_columns(const DriftColumns& d);
+// The drift by state into the run file (/drift_state, always there, with `passes`; empty and
+// marked "not recorded" when the tracker resumed from a checkpoint that predates it) and, when it
+// has rows, as <base>_drift_state.csv (docs/tumbler-scene.md, "Drift by state").
+void write_state_drift(RunFile& file, const PassTracker& tracker, const std::string& base);
 
 }  // namespace dem
