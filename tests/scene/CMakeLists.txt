@@ -4,6 +4,13 @@ add_test(NAME scene_resume_after_kill
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:tumbler>
           ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume.toml)
 set_tests_properties(scene_resume_after_kill PROPERTIES LABELS verify TIMEOUT 600)
+# Killed right after the checkpoint taken before rotation: the resume starts at t = 0 with the
+# t = 0 profile already in its file (the drift by state must still bin by it).
+add_test(NAME scene_resume_from_the_start_of_rotation
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:tumbler>
+          ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume.toml)
+set_tests_properties(scene_resume_from_the_start_of_rotation PROPERTIES LABELS verify TIMEOUT 600
+  ENVIRONMENT KILL_DELAY=0)
 add_test(NAME scene_resume_with_new_skin_and_threads
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:tumbler>
           ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume.toml ${CMAKE_CURRENT_SOURCE_DIR}/cases/resume-new-skin.toml)

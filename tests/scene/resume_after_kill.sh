@@ -4,8 +4,9 @@
 # looks complete. With RESUME_CASE (the same case but for the cost-only keys, skin_mm and threads)
 # the resumed part runs with those: it must still end bit for bit where CASE alone ends.
 # With KILL_WHILE_SETTLING=1 the run is killed while it settles, after its first settling
-# checkpoint and before its first rotation checkpoint.
-# Usage: [KILL_WHILE_SETTLING=1] resume_after_kill.sh TUMBLER CASE [RESUME_CASE]
+# checkpoint and before its first rotation checkpoint. KILL_DELAY=S kills S seconds after the
+# first checkpoint instead of a random 0.2-3.2 s (0: the checkpoint taken before rotation).
+# Usage: [KILL_WHILE_SETTLING=1] [KILL_DELAY=S] resume_after_kill.sh TUMBLER CASE [RESUME_CASE]
 set -euo pipefail
 tumbler=$1 case=$2 resume_case=${3:-$2}
 work=$(mktemp -d)
@@ -24,7 +25,7 @@ while [ ! -f "$first" ]; do
   kill -0 "$pid" 2>/dev/null || { echo "FAIL: the run ended without writing $(basename "$first")"; exit 1; }
   sleep 0.05
 done
-delay=$(awk -v s="$RANDOM" -v w="$spread" 'BEGIN { srand(s); printf "%.2f", 0.2 + w * rand() }')
+delay=${KILL_DELAY:-$(awk -v s="$RANDOM" -v w="$spread" 'BEGIN { srand(s); printf "%.2f", 0.2 + w * rand() }')}
 sleep "$delay"
 kill -9 "$pid" 2>/dev/null || { echo "FAIL: the run ended before it could be killed"; exit 1; }
 wait "$pid" || true

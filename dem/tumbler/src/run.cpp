@@ -588,9 +588,9 @@ bool CaseRun::rotate() {
   // a re-sort (Simulation::resorts) they take the same permutation.
   std::vector<std::uint32_t> ids_seen = S.ids();
   std::uint64_t resorts_seen = S.resorts();
-  const auto write_profile = [&](std::uint64_t k) {
+  const auto write_profile = [&](std::uint64_t k, bool to_file = true) {
     const auto prof = axial_profile(S.particles(), planes_);
-    file_->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
+    if (to_file) file_->write_profile(tk(k), prof.x, prof.c_small, prof.c_large);
     tracker_.set_composition(prof.x, prof.c_large);  // the local state later entries are binned by
   };
   const auto write_snapshot = [&](std::uint64_t k) {  // in original-id order: the snapshots keep their layout
@@ -598,7 +598,9 @@ bool CaseRun::rotate() {
   };
   // The state the rotation starts from, at t = 0 (kept, not written twice, by a resume at t = 0).
   if (start_step_ == 0) {
-    if (file_->profile_count() == 0) write_profile(0);
+    // A resume from the checkpoint taken before rotation has the t = 0 profile in its file but not
+    // in the tracker (that checkpoint predates it): the tracker takes it either way.
+    write_profile(0, file_->profile_count() == 0);
     if (file_->snapshot_count() == 0) write_snapshot(0);
   }
   for (std::uint64_t k = start_step_; k < total_;) {

@@ -25,7 +25,7 @@ struct RoughWall {
 //   than d_w pushed apart along the sphere). Its hexagonal rows lean the same way on both
 //   hemispheres: a screw about the axis it turns on (tests/scene, RoughWall.*Screw*;
 //   docs/tumbler-scene.md, "Rough wall").
-// Both: neighbours at 0.87-1 d_w, no hole a flowing particle passes (tests/scene). Deterministic.
+// Both: neighbours at 0.85-1 d_w, no hole a flowing particle passes (tests/scene). Deterministic.
 enum class RoughLattice { rings, fibonacci };
 
 RoughWall make_rough_wall(double inner_radius, double wall_particle_diameter,
