@@ -25,3 +25,6 @@ if(NOT TUMBLER_FAST_TIER_ONLY)
             ${CMAKE_BINARY_DIR}/test-output/pipeline-quick/run.h5)
   set_tests_properties(bed_from_snapshot PROPERTIES LABELS verify TIMEOUT 120 FIXTURES_REQUIRED pipeline_run)
 endif()
+# scripts/net_drift.py: the net axial drift per pass (the mirror-symmetry check of docs/results.md).
+add_test(NAME net_drift_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/net_drift_test.sh ${CMAKE_SOURCE_DIR}/scripts/net_drift.py)
+set_tests_properties(net_drift_script PROPERTIES LABELS fast TIMEOUT 30)
