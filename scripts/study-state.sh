@@ -26,9 +26,19 @@ runs_in() {
   done | sort -u
 }
 
+# The `tumbler sweep task DIR ...` processes whose DIR lies in $out: only those are paused, never
+# another study's on the same machine (nor one a paused study left stopped on purpose).
 sweep_pids() {
   local pat="sweep ""task "   # assembled, so this script's own command line never matches
-  pgrep -f "$pat" || true
+  local root pid dir
+  root=$(realpath -m "$out")
+  for pid in $(pgrep -f "$pat" || true); do
+    dir=$(tr '\0' '\n' < "/proc/$pid/cmdline" 2>/dev/null | awk 'f { print; exit } $0 == "task" { f = 1 }') || continue
+    [[ -n $dir ]] || continue
+    [[ $dir == /* ]] || dir=$(readlink "/proc/$pid/cwd")/$dir
+    [[ $(realpath -m "$dir") == "$root"/* ]] && echo "$pid"
+  done
+  return 0
 }
 
 save() {

@@ -26,7 +26,21 @@ head -c 100 /dev/urandom > "$STUDY_OUT/not-a-sweep/x.h5"   # a folder without sw
 (cd "$s" && sha256sum sweep.toml base.toml cases/run-a.toml run-a.h5.ckpt run-a.h5.partial run-a.log \
   run-a_drift_early.csv run-b.h5 run-b.log run-ab.h5) > "$work/sums"
 
+# A sweep task of another folder on this machine, stopped on purpose: save must leave it stopped
+# (it pauses and continues only the tasks of the sweeps it packs). One of this folder's tasks is
+# paused while the files are copied and running again afterwards.
+mkdir -p "$work/elsewhere"
+bash -c 'exec -a "tumbler sweep task '"$work"'/elsewhere 0 --stop-after 60" sleep 60' &
+foreign=$!
+bash -c 'exec -a "tumbler sweep task '"$s"' 0 --stop-after 60" sleep 60' &
+own=$!
+trap 'kill -9 $foreign $own 2>/dev/null; rm -rf "$work"' EXIT
+sleep 0.2
+kill -STOP "$foreign"
 bash "$script" save
+[[ $(ps -o stat= -p "$foreign") == T* ]] || { echo "save continued another sweep's stopped task"; exit 1; }
+[[ $(ps -o stat= -p "$own") != T* ]] || { echo "save left its own sweep's task stopped"; exit 1; }
+kill -9 "$foreign" "$own" 2>/dev/null || true
 st=$STUDY_STATE/s1
 [[ -f $st/run-a.tar.xz && -f $st/run-b.tar.xz && -f $st/run-ab.tar.xz && -f $st/_sweep.tar.xz ]]
 [[ ! -e $STUDY_STATE/not-a-sweep ]] || { echo "a folder without sweep.toml was packed"; exit 1; }
