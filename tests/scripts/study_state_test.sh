@@ -34,7 +34,7 @@ bash -c 'exec -a "tumbler sweep task '"$work"'/elsewhere 0 --stop-after 60" slee
 foreign=$!
 bash -c 'exec -a "tumbler sweep task '"$s"' 0 --stop-after 60" sleep 60' &
 own=$!
-trap 'kill -9 $foreign $own 2>/dev/null; rm -rf "$work"' EXIT
+trap 'kill -9 $foreign $own 2>/dev/null || true; rm -rf "$work"' EXIT
 sleep 0.2
 kill -STOP "$foreign"
 bash "$script" save
