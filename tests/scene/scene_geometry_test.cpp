@@ -64,10 +64,9 @@ TEST(RoughWall, RingLayerIsSymmetricUnderXToMinusX) {
 }
 
 // A layer whose hexagonal rows lean the same way on both hemispheres is a screw about the axis it
-// turns on: it conveys the particles sliding over it along x, one way (the relaxed Fibonacci
-// lattice, measured: mean Im ψ6 of 0.78-0.85 over |x| < 0.6 R_c at R = 7 cm, the same sign on both
-// hemispheres; the R = 7 cm rough run's early passes drifted 82 ± 14 µm towards -x (small) and
-// 105 ± 40 µm towards +x (large) per pass, docs/results.md). The default ring layer is mirrored,
+// turns on, which the tumbler is not (the relaxed Fibonacci lattice, measured: mean Im ψ6 of
+// 0.78-0.85 over |x| < 0.6 R_c at R = 7 cm, the same sign on both hemispheres; the R = 7 cm rough
+// run on it ended one-sided, docs/results.md). The default ring layer is mirrored,
 // so its hemispheres have opposite handedness by construction; this holds each zone of one
 // hemisphere to a handedness far below the Fibonacci lattice's, and shows that the measure sees it.
 TEST(RoughWall, RingLayerHasNoScrewTheFibonacciLatticeDoes) {
