@@ -12,7 +12,8 @@ import argparse
 import os
 import sys
 
-import h5py
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import tumbler_io as tio  # noqa: E402
 
 HEADER = "# tumbler bed v1: species radius_m x y z vx vy vz wx wy wz (free particles only)"
 COLUMNS = ("species", "radius", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz")
@@ -24,6 +25,7 @@ def main():
     ap.add_argument("--time", type=float, help="snapshot time [s] (default: the last snapshot)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--force", action="store_true", help="replace an existing bed this script wrote")
+    ap.add_argument("--allow-partial", action="store_true", help="read a run that is still going (.partial)")
     a = ap.parse_args()
     if os.path.exists(a.out):
         with open(a.out) as f:
@@ -32,15 +34,15 @@ def main():
             sys.exit(f"bed_from_snapshot: {a.out} exists (--force replaces a bed file)")
         if first != HEADER:
             sys.exit(f"bed_from_snapshot: {a.out} is not a bed file; left alone")
-    with h5py.File(a.run, "r", locking=False) as f:
-        snaps = f.get("snapshots")
-        if snaps is None or len(snaps) == 0:
+    try:
+        times = [t for _, t in tio.snapshot_times(a.run, a.allow_partial)]
+        if not times:
             sys.exit(f"bed_from_snapshot: {a.run} has no /snapshots")
-        names = sorted(snaps.keys())
-        times = [float(snaps[n].attrs["time"]) for n in names]
-        k = len(names) - 1 if a.time is None else min(range(len(names)), key=lambda i: abs(times[i] - a.time))
-        g = snaps[names[k]]
-        cols = [g[c][()] for c in COLUMNS]
+        k = len(times) - 1 if a.time is None else min(range(len(times)), key=lambda i: abs(times[i] - a.time))
+        fields = tio.read_snapshots(a.run, [k], a.allow_partial)[0].fields
+    except (OSError, ValueError, KeyError) as e:
+        sys.exit(f"bed_from_snapshot: {e}")
+    cols = [fields[c].values for c in COLUMNS]
     tmp = a.out + ".tmp"
     with open(tmp, "w") as o:
         o.write(HEADER + "\n")

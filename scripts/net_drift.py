@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Net axial drift per pass of each species: a test of the scene's mirror symmetry.
 
-    net_drift.py RUN.h5 [--group drift_early]     (the run file's tables; default: every x-only table)
+    net_drift.py RUN.h5 [--group drift_early] [--allow-partial]   (the run file's x-only tables)
     net_drift.py TABLE.csv                          (a drift CSV as tumbler run writes it)
 
 The tumbler and its rotation are symmetric under x -> -x, so in a bed that is still mixed the
@@ -13,7 +13,11 @@ window (entries in 2-6 s) of the paper-scale runs.
 import argparse
 import csv
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import tumbler_io as tio  # noqa: E402
 
 
 def net(rows, species):
@@ -27,17 +31,15 @@ def net(rows, species):
     return mean, se, n
 
 
-def tables_of_run(path, group):
-    import h5py
-    with h5py.File(path, "r", locking=False) as f:
-        names = [group] if group else sorted(g for g in f if g == "drift" or (g.startswith("drift_") and g != "drift_state"))
-        out = {}
-        for g in names:
-            if g not in f:
-                sys.exit("net_drift: %s has no /%s" % (path, g))
-            cols = {k: f[g][k][()] for k in f[g]}
-            out[g] = [{k: float(cols[k][i]) for k in cols} for i in range(len(cols.get("x_m", [])))]
-        return out
+def tables_of_run(path, group, allow_partial):
+    names = [group] if group else [g for g in tio.groups(path, allow_partial)
+                                   if g == "drift" or (g.startswith("drift_") and g != "drift_state")]
+    out = {}
+    for g in names:
+        cols = tio.read_drift(path, g, allow_partial)
+        rows = len(cols["x_m"].values) if "x_m" in cols else 0
+        out[g] = [{k: float(q.values[i]) for k, q in cols.items()} for i in range(rows)]
+    return out
 
 
 def table_of_csv(path):
@@ -52,8 +54,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("source", help="run file (.h5, .h5.partial) or drift CSV")
     ap.add_argument("--group", help="one table of the run file (drift, drift_early, drift_late)")
+    ap.add_argument("--allow-partial", action="store_true", help="read a run that is still going (.partial)")
     a = ap.parse_args()
-    tables = table_of_csv(a.source) if a.source.endswith(".csv") else tables_of_run(a.source, a.group)
+    try:
+        tables = table_of_csv(a.source) if a.source.endswith(".csv") else \
+            tables_of_run(a.source, a.group, a.allow_partial)
+    except (OSError, ValueError, KeyError) as e:
+        sys.exit("net_drift: %s" % e)
     for name, rows in tables.items():
         for sp in ("small", "large"):
             m, se, n = net(rows, sp)

@@ -128,16 +128,19 @@ std::size_t PassTracker::add_window(const EntryWindow& w) {
 }
 
 DriftColumns PassTracker::table(std::size_t min_count) const {
-  return columns(acc_, x_min_, x_max_, bins_, min_count);
+  DriftColumns d;
+  append_columns(d, acc_, x_min_, x_max_, bins_, min_count);
+  return d;
 }
 
 DriftColumns PassTracker::window_table(std::size_t w, std::size_t min_count) const {
-  return columns(win_.at(w).acc, x_min_, x_max_, bins_, min_count);
+  DriftColumns d;
+  append_columns(d, win_.at(w).acc, x_min_, x_max_, bins_, min_count);
+  return d;
 }
 
-DriftColumns PassTracker::columns(const std::vector<Acc> (&acc)[2], double x_min, double x_max,
-                                  int bins, std::size_t min_count) {
-  DriftColumns d;
+void PassTracker::append_columns(DriftColumns& d, const std::vector<Acc> (&acc)[2], double x_min, double x_max,
+                                 int bins, std::size_t min_count) {
   const double w = (x_max - x_min) / bins, m = static_cast<double>(min_count);
   for (int b = 0; b < bins; ++b) {
     const auto& s = acc[0][static_cast<std::size_t>(b)];
@@ -158,32 +161,17 @@ DriftColumns PassTracker::columns(const std::vector<Acc> (&acc)[2], double x_min
     d.se_dx_small_m.push_back(std::sqrt(var(s) / s.n));
     d.se_dx_large_m.push_back(std::sqrt(var(l) / l.n));
   }
-  return d;
 }
 
 PassTracker::StateColumns PassTracker::state_table(std::size_t min_count) const {
   StateColumns out;
-  const double cw = 1.0 / kStateBins;
   for (int cb = 0; cb < kStateBins; ++cb) {
-    // The x-only table's columns, for the passes of one composition bin.
+    // The x-only table's rows, for the passes of one composition bin.
     std::vector<Acc> one[2];
     for (int sp = 0; sp < 2; ++sp)
       for (int b = 0; b < bins_; ++b) one[sp].push_back(state_acc_[sp][static_cast<std::size_t>(b * kStateBins + cb)]);
-    const DriftColumns d = columns(one, x_min_, x_max_, bins_, min_count);
-    for (std::size_t r = 0; r < d.x_m.size(); ++r) out.c_large.push_back((cb + 0.5) * cw);
-    const auto append = [](std::vector<double>& to, const std::vector<double>& from) { to.insert(to.end(), from.begin(), from.end()); };
-    append(out.drift.x_m, d.x_m);
-    append(out.drift.mean_dx_small_m, d.mean_dx_small_m);
-    append(out.drift.mean_dx_large_m, d.mean_dx_large_m);
-    append(out.drift.var_dx_small_m2, d.var_dx_small_m2);
-    append(out.drift.var_dx_large_m2, d.var_dx_large_m2);
-    append(out.drift.pass_period_s, d.pass_period_s);
-    append(out.drift.pass_period_small_s, d.pass_period_small_s);
-    append(out.drift.pass_period_large_s, d.pass_period_large_s);
-    append(out.drift.n_small, d.n_small);
-    append(out.drift.n_large, d.n_large);
-    append(out.drift.se_dx_small_m, d.se_dx_small_m);
-    append(out.drift.se_dx_large_m, d.se_dx_large_m);
+    append_columns(out.drift, one, x_min_, x_max_, bins_, min_count);
+    out.c_large.resize(out.drift.x_m.size(), (cb + 0.5) / kStateBins);
   }
   return out;
 }

@@ -108,8 +108,9 @@ class PassTracker {
   std::uint64_t state_passes_ = 0;
   bool state_recorded_ = true;
   double composition_at(double x) const;
-  static DriftColumns columns(const std::vector<Acc> (&acc)[2], double x_min, double x_max,
-                              int bins, std::size_t min_count);
+  // Appends a row to d for every x bin of acc with both species seen min_count times.
+  static void append_columns(DriftColumns& d, const std::vector<Acc> (&acc)[2], double x_min, double x_max,
+                             int bins, std::size_t min_count);
   double x_min_, x_max_;
   int bins_;
   PassCriterion c_;
