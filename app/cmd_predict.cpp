@@ -23,6 +23,7 @@
 #include "reduced/output.hpp"
 #include "reduced/parallel.hpp"
 #include "reduced/prediction.hpp"
+#include "reduced/state_drift.hpp"
 #include "reduced/uncertainty.hpp"
 #include "verify/reduced_cases.hpp"
 #include "verify_reduced.hpp"
@@ -38,6 +39,8 @@ struct ModelOptions {
   std::string radius_from = "--radius", fill_from = "--fill", large_fraction_from = "--large-fraction";
   reduced::ClosureParameters closure;
   reduced::PredictionSettings solver;
+  reduced::StateModelSettings state;  // for a table by state (/drift_state)
+  bool pool_states = false;           // a table by state taken as the x-only table of its passes
 };
 
 void add_model_options(CLI::App* cmd, ModelOptions& m) {
@@ -47,8 +50,17 @@ void add_model_options(CLI::App* cmd, ModelOptions& m) {
                     ->check(CLI::ExistingFile);
   cmd->add_option("--drift-group", m.drift_group,
                   "HDF5 group of the drift table in a run file: drift (whole run), drift_early "
-                  "(entries 2-6 s), drift_late (entries after 3 turns)")
+                  "(entries 2-6 s), drift_late (entries after 3 turns), drift_state (whole run, by "
+                  "the local composition: drift v(x, c))")
       ->capture_default_str()->needs(drift);
+  cmd->add_option("--state-min-passes", m.state.min_passes,
+                  "with a table by state (--drift-group drift_state, or a CSV whose first column is "
+                  "c_large): passes of each species a composition bin's row needs to count")
+      ->capture_default_str()->needs(drift)->check(CLI::Range(2.0, 1e9));
+  cmd->add_flag("--pool-states", m.pool_states,
+                "with a table by state: pool its composition bins and predict with the x-only model of "
+                "the same passes (the side-by-side comparison)")
+      ->needs(drift);
   cmd->add_option("--radius", m.radius, "tumbler radius R [m] (with --drift RUN.h5: the run's)")->capture_default_str();
   cmd->add_option("--fill", m.fill, "fill fraction f, in (0, 1) (with --drift RUN.h5: the run's achieved fill)")
       ->capture_default_str();
@@ -89,12 +101,46 @@ void resolve_from_run_file(CLI::App* cmd, ModelOptions& m, bool override_file) {
        run ? std::optional(run->large_fraction) : std::nullopt, "case particles.large.volume_share");
 }
 
-// The drift table given with --drift, checked against the bed; none for the closure.
-std::optional<reduced::DriftTable> drift_table_for(const ModelOptions& m, const reduced::Bed& bed) {
-  if (m.drift.empty()) return std::nullopt;
-  reduced::DriftTable table = reduced::read_drift_table(m.drift, m.drift_group);
-  reduced::check_fits(table, bed);
-  return table;
+// The drift given with --drift, checked against the bed; none for the closure. A table by state
+// also gives the x-only table of the same passes (`table`), for --uncertainty's refusal and reports.
+struct DriftInput {
+  std::optional<reduced::DriftTable> table;
+  std::optional<reduced::StateDriftTable> by_state;
+};
+DriftInput drift_input_for(const ModelOptions& m, const reduced::Bed& bed) {
+  DriftInput in;
+  if (m.drift.empty()) return in;
+  if (reduced::is_state_drift_table(m.drift, m.drift_group)) {
+    in.by_state = reduced::read_state_drift_table(m.drift, m.drift_group);
+    for (const auto& bin : in.by_state->bins) reduced::check_fits(bin, bed);
+    in.table = reduced::pooled(*in.by_state);
+    return in;
+  }
+  in.table = reduced::read_drift_table(m.drift, m.drift_group);
+  reduced::check_fits(*in.table, bed);
+  return in;
+}
+
+reduced::Transport transport_for(const ModelOptions& m, const reduced::Bed& bed, const DriftInput& in) {
+  if (in.by_state && !m.pool_states) return reduced::transport_from_state_table(*in.by_state, m.state);
+  if (in.table) return reduced::transport_from_passes(reduced::interpolated_passes(*in.table));
+  return reduced::closure_transport(bed, m.closure);
+}
+
+// "x only", or the composition nodes the state model kept and their measured rows.
+std::string drift_model_text(const ModelOptions& m, const DriftInput& in, const reduced::Transport& t) {
+  if (!in.by_state) return m.drift.empty() ? "closure" : "x only";
+  if (m.pool_states) return "x only (the table by state's bins pooled)";
+  std::string s = "by state, nodes c_large =";
+  const auto rows = reduced::measured_rows(*in.by_state, m.state);
+  for (std::size_t b = 0; b < in.by_state->states.size(); ++b) {
+    char one[64];
+    std::snprintf(one, sizeof one, " %.2g (%d rows)", in.by_state->states[b], rows[b]);
+    s += one;
+  }
+  s += "; kept " + std::to_string(t.drift_states.size()) + " with rows of >= " +
+       std::to_string(static_cast<long>(m.state.min_passes)) + " passes";
+  return s;
 }
 
 Json spread_json(const reduced::PredictionSpread* u) {
@@ -108,7 +154,8 @@ Json spread_json(const reduced::PredictionSpread* u) {
           {"patterns", {{"SLS", u->sls}, {"LSL", u->lsl}, {"none", u->none}, {"multi-band", u->other}}}};
 }
 
-Json prediction_json(const reduced::Prediction& p, const ModelOptions& m, const reduced::PredictionSpread* u) {
+Json prediction_json(const reduced::Prediction& p, const ModelOptions& m, const reduced::PredictionSpread* u,
+                     const std::string& drift_model) {
   const auto& s = p.transient.stats;
   Json j;
   j["pattern"] = reduced::to_string(p.pattern);
@@ -121,6 +168,7 @@ Json prediction_json(const reduced::Prediction& p, const ModelOptions& m, const 
   j["t_end_s"] = p.transient.t_end;
   j["max_rel_volume_error"] = p.transient.max_volume_error;
   j["source"] = m.drift.empty() ? "closure" : m.drift;
+  j["drift_model"] = drift_model;
   j["radius_m"] = m.radius;
   j["fill"] = m.fill;
   j["large_fraction"] = m.large_fraction;
@@ -147,7 +195,7 @@ std::string shortest(double v) {
 }
 
 void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m,
-                   const reduced::PredictionSpread* u) {
+                   const reduced::PredictionSpread* u, const std::string& drift_model) {
   char b[600];
   std::snprintf(b, sizeof b,
                 "reduced model: R = %.4g m, f = %.3g, φ = %.3g, source %s\n"
@@ -166,6 +214,7 @@ void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelO
                 p.transient.max_volume_error, m.solver.cells, m.solver.rel_tol, m.solver.abs_tol,
                 p.wall_seconds);
   out << b;
+  out << "  drift                " << drift_model << "\n";
   out << "  inputs               R from " << m.radius_from << "; f from " << m.fill_from << "; φ from "
       << m.large_fraction_from << "\n";
   if (!p.steady_analytic_failure.empty())
@@ -216,15 +265,19 @@ void add_predict_command(CLI::App& root) {
       for (const char* suffix : {"_profiles.png", "_index.png"})
         dem::claim_output({o->plots + suffix, dem::OutputKind::png}, o->force, {m.drift});
     const reduced::Bed bed = reduced::make_bed(m.radius, m.fill);
-    const std::optional<reduced::DriftTable> table = drift_table_for(m, bed);
-    const reduced::Transport t = table ? reduced::transport_from_passes(reduced::interpolated_passes(*table))
-                                       : reduced::closure_transport(bed, m.closure);
+    const DriftInput in = drift_input_for(m, bed);
+    if (in.by_state && !m.pool_states && o->uncertainty > 0)
+      throw std::invalid_argument("--uncertainty = " + std::to_string(o->uncertainty) +
+                                  " is not available for a table by state (" + m.drift_group +
+                                  "): it resamples x-only tables");
+    const reduced::Transport t = transport_for(m, bed, in);
+    const std::string drift_model = drift_model_text(m, in, t);
     const reduced::Prediction p = reduced::predict(bed, t, m.large_fraction, m.solver);
     std::optional<reduced::PredictionSpread> u;
     if (o->uncertainty > 0)  // --uncertainty needs --drift, so the table is there
-      u = reduced::predict_spread(bed, *table, m.large_fraction, m.solver, o->uncertainty, 1);
-    if (o->json) print_json(prediction_json(p, m, u ? &*u : nullptr));
-    else print_summary(std::cout, p, m, u ? &*u : nullptr);
+      u = reduced::predict_spread(bed, *in.table, m.large_fraction, m.solver, o->uncertainty, 1);
+    if (o->json) print_json(prediction_json(p, m, u ? &*u : nullptr, drift_model));
+    else print_summary(std::cout, p, m, u ? &*u : nullptr, drift_model);
     if (!o->output.empty()) {
       reduced::Attributes extra = {{"source", m.drift.empty() ? "closure" : m.drift},
                                    {"cells", std::to_string(m.solver.cells)},

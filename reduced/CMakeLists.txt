@@ -6,6 +6,7 @@ add_library(reduced
   src/drift_table_hdf5.cpp
   src/closure.cpp
   src/transport.cpp
+  src/state_drift.cpp
   src/discretisation.cpp
   src/cvode_integrator.cpp
   src/steady_state.cpp

@@ -56,14 +56,37 @@ Grid make_grid(const Bed& bed, int cells) {
   return g;
 }
 
+double FaceCoefficients::drift_at(std::size_t f, double cbar, double* slope) const {
+  *slope = 0.0;
+  if (states.empty()) return drift[f];
+  if (states.size() == 1) return drift_by_state[0][f];
+  const StateWeights w = state_weights(states, cbar);
+  const double lo = drift_by_state[w.lo][f], hi = drift_by_state[w.lo + 1][f];
+  *slope = w.slope * (hi - lo);
+  return (1.0 - w.upper) * lo + w.upper * hi;
+}
+
 FaceCoefficients face_coefficients(const Bed& bed, const Transport& t, const Grid& g) {
+  validate_states(t);
   FaceCoefficients f;
+  f.states = t.drift_states;
   for (int i = 1; i < g.cells; ++i) {
     const double x = g.face(i);
     f.area.push_back(active_area(bed, x));
     f.drift.push_back(effective_drift(bed, t, x));
     f.d_large.push_back(t.diffusivity_large(x));
     f.d_small.push_back(t.diffusivity_small(x));
+    if (t.depends_on_state()) {
+      const auto by_state = effective_drift_by_state(bed, t, x);
+      f.drift_by_state.resize(by_state.size());
+      for (std::size_t b = 0; b < by_state.size(); ++b) {
+        f.drift_by_state[b].push_back(by_state[b]);
+        if (!std::isfinite(by_state[b]))
+          throw std::invalid_argument("transport at x = " + format_value(x) + " m: drift of state c = " +
+                                      format_value(t.drift_states[b]) + " is " + format_value(by_state[b]) +
+                                      " m/s; need finite v");
+      }
+    }
     if (!std::isfinite(f.drift.back()) || !(f.d_large.back() >= 0.0) ||
         !(f.d_small.back() >= 0.0) || !std::isfinite(f.d_large.back() + f.d_small.back()))
       throw std::invalid_argument("transport at x = " + format_value(x) + " m: v = " +
@@ -127,8 +150,11 @@ FiniteVolumeModel::FiniteVolumeModel(const Bed& bed, const Transport& transport,
     std::fill(volume_.begin(), volume_.end(), mean_area * grid_.dx);
     std::fill(faces_.area.begin(), faces_.area.end(), mean_area);
   }
-  if (fault_ == Fault::flux_sign)
+  if (fault_ == Fault::flux_sign) {
     for (double& v : faces_.drift) v = -v;
+    for (auto& node : faces_.drift_by_state)
+      for (double& v : node) v = -v;
+  }
   if (fault_ == Fault::diffusion_halved) {
     for (double& d : faces_.d_large) d *= 0.5;
     for (double& d : faces_.d_small) d *= 0.5;
@@ -145,18 +171,23 @@ FiniteVolumeModel::FiniteVolumeModel(const Bed& bed, const Transport& transport,
 
 namespace {
 
-// Forward/backward Scharfetter–Gummel weights a± = (D/Δx) B(∓vΔx/D) and their D-derivatives.
+// Forward/backward Scharfetter–Gummel weights a± = (D/Δx) B(∓vΔx/D) and their D- and
+// v-derivatives.
 struct Weights {
-  double forward, backward, d_forward, d_backward;
+  double forward, backward, d_forward, d_backward, v_forward, v_backward;
 };
 
 Weights sg_weights(double v, double d, double dx) {
   if (d <= 0.0)  // D → 0: pure upwinding, and d/dD (D/Δx)B(z) = (B − zB')/Δx → 0
-    return {std::max(v, 0.0), std::max(-v, 0.0), 0.0, 0.0};
+    return {std::max(v, 0.0), std::max(-v, 0.0), 0.0, 0.0, v > 0.0 ? 1.0 : 0.0, v < 0.0 ? -1.0 : 0.0};
   const double z = v * dx / d;
   const double bm = bernoulli(-z), bp = bernoulli(z);
-  return {d / dx * bm, d / dx * bp, (bm + z * bernoulli_derivative(-z)) / dx,
-          (bp - z * bernoulli_derivative(z)) / dx};
+  return {d / dx * bm,
+          d / dx * bp,
+          (bm + z * bernoulli_derivative(-z)) / dx,
+          (bp - z * bernoulli_derivative(z)) / dx,
+          -bernoulli_derivative(-z),
+          bernoulli_derivative(z)};
 }
 
 }  // namespace
@@ -165,7 +196,8 @@ double FiniteVolumeModel::face_flux(int face, double cl, double cr) const {
   const size_t f = static_cast<size_t>(face - 1);
   const double cbar = 0.5 * (cl + cr);
   const double d = (1.0 - cbar) * faces_.d_large[f] + cbar * faces_.d_small[f];
-  const Weights w = sg_weights(faces_.drift[f], d, grid_.dx);
+  double slope = 0.0;
+  const Weights w = sg_weights(faces_.drift_at(f, cbar, &slope), d, grid_.dx);
   return faces_.area[f] * (w.forward * cl * (1.0 - cr) - w.backward * cr * (1.0 - cl));
 }
 
@@ -189,11 +221,15 @@ void FiniteVolumeModel::jacobian(const double* c, double* lower, double* diag,
     const double cl = c[l], cr = c[r], cbar = 0.5 * (cl + cr);
     const double d = (1.0 - cbar) * faces_.d_large[f] + cbar * faces_.d_small[f];
     const double dd_dc = 0.5 * (faces_.d_small[f] - faces_.d_large[f]);
-    const Weights w = sg_weights(faces_.drift[f], d, grid_.dx);
+    double dv_dcbar = 0.0;
+    const Weights w = sg_weights(faces_.drift_at(f, cbar, &dv_dcbar), d, grid_.dx);
     const double a = faces_.area[f];
+    // D and (with states) v depend on c̄ = (c_l + c_r)/2: the same term in both derivatives.
     const double via_d = (w.d_forward * cl * (1.0 - cr) - w.d_backward * cr * (1.0 - cl)) * dd_dc;
-    const double dF_dl = a * (w.forward * (1.0 - cr) + w.backward * cr + via_d);
-    const double dF_dr = a * (-w.forward * cl - w.backward * (1.0 - cl) + via_d);
+    const double via_v =
+        (w.v_forward * cl * (1.0 - cr) - w.v_backward * cr * (1.0 - cl)) * 0.5 * dv_dcbar;
+    const double dF_dl = a * (w.forward * (1.0 - cr) + w.backward * cr + via_d + via_v);
+    const double dF_dr = a * (-w.forward * cl - w.backward * (1.0 - cl) + via_d + via_v);
     // F leaves cell l and enters cell r.
     diag[l] -= dF_dl / volume_[l];
     upper[l] -= dF_dr / volume_[l];
@@ -236,6 +272,16 @@ double jacobian_mismatch(const FiniteVolumeModel& model, const std::vector<doubl
   return scale > 0.0 ? worst / scale : worst;
 }
 
+namespace {
+// Every drift face k can see: the one drift, or one per state node.
+std::vector<double> drifts_at_face(const FaceCoefficients& f, size_t k) {
+  if (f.states.empty()) return {f.drift[k]};
+  std::vector<double> v;
+  for (const auto& node : f.drift_by_state) v.push_back(node[k]);
+  return v;
+}
+}  // namespace
+
 std::vector<double> discrete_steady_state(const Bed& bed, const Transport& t, int cells,
                                           double large_fraction) {
   require_open_unit("large-fraction", large_fraction);
@@ -250,20 +296,24 @@ std::vector<double> discrete_steady_state(const Bed& bed, const Transport& t, in
     u[0] = u0;
     for (int i = 1; i < cells; ++i) {
       const size_t k = static_cast<size_t>(i - 1);
-      const double v = f.drift[k], dl = f.d_large[k], ds = f.d_small[k];
+      const double dl = f.d_large[k], ds = f.d_small[k];
       if (dl <= 0.0 && ds <= 0.0)
         throw std::invalid_argument("discrete steady state needs D > 0 at every face");
       auto jump = [&](double ur) {
         const double cbar = 0.5 * (logistic(u[i - 1]) + logistic(ur));
-        return v * g.dx / ((1.0 - cbar) * dl + cbar * ds);
+        double slope = 0.0;
+        return f.drift_at(k, cbar, &slope) * g.dx / ((1.0 - cbar) * dl + cbar * ds);
       };
-      if (dl == ds) {
-        u[i] = u[i - 1] + v * g.dx / dl;
+      if (dl == ds && f.states.empty()) {
+        u[i] = u[i - 1] + f.drift[k] * g.dx / dl;
       } else {
-        const double j1 = v * g.dx / dl, j2 = v * g.dx / ds;
+        // The jump lies between the extremes of v/D over the nodes' drifts and both D's.
+        double j1 = INFINITY, j2 = -INFINITY;
+        for (double v : drifts_at_face(f, k))
+          for (double d : {dl, ds}) j1 = std::min(j1, v * g.dx / d), j2 = std::max(j2, v * g.dx / d);
         const double pad = 1e-12 * (1.0 + std::fabs(u[i - 1]) + std::fabs(j1) + std::fabs(j2));
-        const double lo = u[i - 1] + std::min(j1, j2) - pad;  // pad: rounding at the bracket
-        const double hi = u[i - 1] + std::max(j1, j2) + pad;
+        const double lo = u[i - 1] + j1 - pad;  // pad: rounding at the bracket
+        const double hi = u[i - 1] + j2 + pad;
         u[i] = gsl::find_root([&](double ur) { return ur - u[i - 1] - jump(ur); }, lo, hi,
                               1e-13 * (1.0 + std::fabs(hi)), "discrete steady-state face root");
       }
@@ -273,7 +323,7 @@ std::vector<double> discrete_steady_state(const Bed& bed, const Transport& t, in
   double total = 0.0, span = 0.0;
   for (double wi : w) total += wi;
   for (size_t k = 0; k < f.drift.size(); ++k)
-    span += std::fabs(f.drift[k]) * g.dx / std::min(f.d_large[k], f.d_small[k]);
+    for (double v : drifts_at_face(f, k)) span += std::fabs(v) * g.dx / std::min(f.d_large[k], f.d_small[k]);
   auto excess = [&](double u0) {
     const auto u = profile(u0);
     double v = 0.0;

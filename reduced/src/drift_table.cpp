@@ -1,7 +1,5 @@
 #include "reduced/drift_table.hpp"
 
-#include <gsl/gsl_interp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "reduced/gsl_util.hpp"
 #include "validation.hpp"
 
 namespace reduced {
@@ -85,25 +84,6 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
-// RAII GSL spline over one column.
-class Spline {
- public:
-  Spline(const std::vector<double>& x, const std::vector<double>& y)
-      : x_(x), y_(y),
-        interp_(gsl_interp_alloc(x.size() >= 3 ? gsl_interp_steffen : gsl_interp_linear, x.size()),
-                &gsl_interp_free) {
-    if (gsl_interp_init(interp_.get(), x_.data(), y_.data(), x_.size()) != 0)
-      throw std::runtime_error("gsl_interp_init failed");
-  }
-  double operator()(double x) const {
-    const double xc = std::clamp(x, x_.front(), x_.back());  // hold end values
-    return gsl_interp_eval(interp_.get(), x_.data(), y_.data(), xc, nullptr);
-  }
-
- private:
-  std::vector<double> x_, y_;
-  std::unique_ptr<gsl_interp, void (*)(gsl_interp*)> interp_;
-};
 
 }  // namespace
 
@@ -111,6 +91,21 @@ void validate(const DriftTable& t) {
   if (t.x_m.size() < 2)
     throw std::invalid_argument(where(t) + ": needs at least 2 rows, has " +
                                 std::to_string(t.x_m.size()));
+  validate_rows(t);
+  // Rows closer than a nanometre would make the splines' slopes overflow (no table has them).
+  for (size_t i = 1; i < t.x_m.size(); ++i)
+    if (!(t.x_m[i] - t.x_m[i - 1] >= kMinRowSpacing))
+      throw std::invalid_argument(cell(t, "x_m", i, t.x_m[i]) +
+                                  " is out of range: x_m must increase from row to row, by at least 1e-09 m "
+                                  "(previous row " + format_value(t.x_m[i - 1]) + ")");
+  // A half table is mirrored about x = 0: its first row is 0 itself, or its mirror image is a row away.
+  if (t.x_m.front() > 0.0 && t.x_m.front() < 0.5 * kMinRowSpacing)
+    throw std::invalid_argument(cell(t, "x_m", 0, t.x_m.front()) +
+                                " is out of range: a table with x_m >= 0 (one half, mirrored) must start at 0 "
+                                "or at least 5e-10 m from it");
+}
+
+void validate_rows(const DriftTable& t) {
   require_column_size(t, t.mean_dx_small_m, "mean_dx_small_m");
   require_column_size(t, t.mean_dx_large_m, "mean_dx_large_m");
   require_column_size(t, t.var_dx_small_m2, "var_dx_small_m2");
@@ -123,17 +118,6 @@ void validate(const DriftTable& t) {
   auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   auto period = [](double v) { return v > 0.0 && v <= kMaxPassPeriod; };
   require_each(t, t.x_m, "x_m", +finite, "finite");
-  // Rows closer than a nanometre would make the splines' slopes overflow (no table has them).
-  for (size_t i = 1; i < t.x_m.size(); ++i)
-    if (!(t.x_m[i] - t.x_m[i - 1] >= kMinRowSpacing))
-      throw std::invalid_argument(cell(t, "x_m", i, t.x_m[i]) +
-                                  " is out of range: x_m must increase from row to row, by at least 1e-09 m "
-                                  "(previous row " + format_value(t.x_m[i - 1]) + ")");
-  // A half table is mirrored about x = 0: its first row is 0 itself, or its mirror image is a row away.
-  if (t.x_m.front() > 0.0 && t.x_m.front() < 0.5 * kMinRowSpacing)
-    throw std::invalid_argument(cell(t, "x_m", 0, t.x_m.front()) +
-                                " is out of range: a table with x_m >= 0 (one half, mirrored) must start at 0 "
-                                "or at least 5e-10 m from it");
   require_each(t, t.mean_dx_small_m, "mean_dx_small_m", +finite, "finite");
   require_each(t, t.mean_dx_large_m, "mean_dx_large_m", +finite, "finite");
   require_each(t, t.var_dx_small_m2, "var_dx_small_m2", +non_negative, "finite and >= 0");
@@ -147,7 +131,9 @@ void validate(const DriftTable& t) {
   require_each(t, t.n_large, "n_large", +count, "a whole number in [0, 2^53]");
 }
 
-DriftTable read_drift_csv(const std::string& path) {
+DriftTable read_drift_csv(const std::string& path) { return parse_drift_csv(read_table_text(path), path); }
+
+std::string read_table_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open drift table " + path);
   // Reading stops after kMaxCsvBytes: /dev/zero or an endless pipe is refused, not read into memory.
@@ -157,10 +143,27 @@ DriftTable read_drift_csv(const std::string& path) {
   if (static_cast<size_t>(in.gcount()) > kMaxCsvBytes)
     throw std::invalid_argument(path + ": longer than 8 MiB: not a drift table (a DEM run's has tens of rows)");
   text.resize(static_cast<size_t>(in.gcount()));
-  return parse_drift_csv(text, path);
+  return text;
 }
 
+namespace {
+DriftTable parse_columns(const std::string& csv_text, const std::string& path);
+}  // namespace
+
 DriftTable parse_drift_csv(const std::string& csv_text, const std::string& path) {
+  DriftTable t = parse_columns(csv_text, path);
+  validate(t);
+  return t;
+}
+
+DriftTable parse_drift_rows(const std::string& csv_text, const std::string& path) {
+  DriftTable t = parse_columns(csv_text, path);
+  validate_rows(t);
+  return t;
+}
+
+namespace {
+DriftTable parse_columns(const std::string& csv_text, const std::string& path) {
   std::istringstream in(csv_text);
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument(path + ": empty file, no header line");
@@ -224,9 +227,9 @@ DriftTable parse_drift_csv(const std::string& csv_text, const std::string& path)
   t.pass_period_large_s = index.count("pass_period_large_s") ? cols["pass_period_large_s"] : common;
   if (index.count("n_small")) t.n_small = cols["n_small"];
   if (index.count("n_large")) t.n_large = cols["n_large"];
-  validate(t);
   return t;
 }
+}  // namespace
 
 DriftTable read_drift_table(const std::string& path, const std::string& group) {
   auto ends_with = [&](const std::string& s) {
@@ -294,12 +297,12 @@ DriftSource interpolated_passes(const DriftTable& table) {
     mirror(t.pass_period_large_s, 1.0);
     mirror(t.x_m, -1.0);
   }
-  auto mu_s = std::make_shared<Spline>(t.x_m, t.mean_dx_small_m);
-  auto mu_l = std::make_shared<Spline>(t.x_m, t.mean_dx_large_m);
-  auto var_s = std::make_shared<Spline>(t.x_m, t.var_dx_small_m2);
-  auto var_l = std::make_shared<Spline>(t.x_m, t.var_dx_large_m2);
-  auto per_s = std::make_shared<Spline>(t.x_m, t.pass_period_small_s);
-  auto per_l = std::make_shared<Spline>(t.x_m, t.pass_period_large_s);
+  auto mu_s = std::make_shared<gsl::Spline>(t.x_m, t.mean_dx_small_m);
+  auto mu_l = std::make_shared<gsl::Spline>(t.x_m, t.mean_dx_large_m);
+  auto var_s = std::make_shared<gsl::Spline>(t.x_m, t.var_dx_small_m2);
+  auto var_l = std::make_shared<gsl::Spline>(t.x_m, t.var_dx_large_m2);
+  auto per_s = std::make_shared<gsl::Spline>(t.x_m, t.pass_period_small_s);
+  auto per_l = std::make_shared<gsl::Spline>(t.x_m, t.pass_period_large_s);
   return [=](double x) {
     PassStatistics p;
     p.mean_small = (*mu_s)(x);

@@ -2,8 +2,10 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <gsl/gsl_interp.h>
 #include <gsl/gsl_roots.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -69,6 +71,25 @@ double find_root(const std::function<double(double)>& f, double lo, double hi, d
       return gsl_root_fsolver_root(solver.get());
   }
   throw std::runtime_error(what + ": Brent root finder did not converge in 200 iterations");
+}
+
+struct Spline::Interp {
+  gsl_interp* p;
+  ~Interp() { gsl_interp_free(p); }
+};
+
+Spline::Spline(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
+  gsl_interp* p = gsl_interp_alloc(x_.size() >= 3 ? gsl_interp_steffen : gsl_interp_linear, x_.size());
+  if (!p) throw std::runtime_error("gsl_interp_alloc failed (" + std::to_string(x_.size()) + " rows)");
+  interp_.reset(new Interp{p});
+  check(gsl_interp_init(p, x_.data(), y_.data(), x_.size()), "gsl_interp_init");
+}
+
+Spline::~Spline() = default;
+
+double Spline::operator()(double x) const {
+  const double xc = std::clamp(x, x_.front(), x_.back());  // hold end values
+  return gsl_interp_eval(interp_->p, x_.data(), y_.data(), xc, nullptr);
 }
 
 }  // namespace reduced::gsl

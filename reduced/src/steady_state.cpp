@@ -42,6 +42,7 @@ AnalyticSteadyState::AnalyticSteadyState(const Bed& bed, const Transport& t,
                                          bool force_quadrature)
     : bed_(bed), transport_(t), phi_(large_fraction) {
   require_open_unit("large-fraction", large_fraction);
+  validate_states(t);
   if (intervals < 16 || intervals % 2 != 0)
     throw std::invalid_argument("steady-state intervals = " + std::to_string(intervals) +
                                 " must be even and >= 16");
@@ -57,6 +58,7 @@ AnalyticSteadyState::AnalyticSteadyState(const Bed& bed, const Transport& t,
     v_.push_back(effective_drift(bed, t, xc));
     dl_.push_back(t.diffusivity_large(xc));
     ds_.push_back(t.diffusivity_small(xc));
+    if (t.depends_on_state()) v_states_.push_back(effective_drift_by_state(bed, t, xc));
     if (!(dl_.back() > 0.0 && ds_.back() > 0.0) || !std::isfinite(v_.back()))
       throw std::invalid_argument("analytic steady state at x = " + format_value(x) +
                                   " m needs finite v and D_L, D_S > 0 (D_L = " +
@@ -68,6 +70,7 @@ AnalyticSteadyState::AnalyticSteadyState(const Bed& bed, const Transport& t,
     v_mid_.push_back(effective_drift(bed, t, x));
     dl_mid_.push_back(t.diffusivity_large(x));
     ds_mid_.push_back(t.diffusivity_small(x));
+    if (t.depends_on_state()) v_states_mid_.push_back(effective_drift_by_state(bed, t, x));
   }
   // Which closed form applies: compare D_L/D_S over the fine nodes.
   double dmax = 0.0, diff = 0.0, rmin = INFINITY, rmax = 0.0;
@@ -80,7 +83,7 @@ AnalyticSteadyState::AnalyticSteadyState(const Bed& bed, const Transport& t,
   if (diff <= 1e-12) form_ = DiffusionForm::common;
   else if (rmax - rmin <= 1e-10 * rmax) form_ = DiffusionForm::proportional, ratio_ = 0.5 * (rmin + rmax);
   else form_ = DiffusionForm::general;
-  if (force_quadrature) form_ = DiffusionForm::general, ratio_ = 1.0;
+  if (force_quadrature || t.depends_on_state()) form_ = DiffusionForm::general, ratio_ = 1.0;
 
   // Ψ_S = ∫₀ˣ v/D_S by adaptive quadrature per fine interval, accumulated from the equator.
   psi_.assign(m + 1, 0.0);
@@ -108,15 +111,19 @@ AnalyticSteadyState::AnalyticSteadyState(const Bed& bed, const Transport& t,
     return vl / active - phi_;
   };
   double span = 0.0;
-  for (int k = 0; k < m; ++k)
-    span += h_ * std::fabs(v_mid_[k]) / std::min(dl_mid_[k], ds_mid_[k]);
+  for (int k = 0; k < m; ++k) {
+    double v = std::fabs(v_mid_[k]);
+    if (!v_states_mid_.empty())
+      for (double vb : v_states_mid_[static_cast<size_t>(k)]) v = std::max(v, std::fabs(vb));
+    span += h_ * v / std::min(dl_mid_[k], ds_mid_[k]);
+  }
   const double bound = (span + 40.0) * std::max(1.0, ratio_);
   constant_ = gsl::find_root(excess, -bound, bound, 1e-13 * bound, "analytic steady-state C");
   u_ = profile_u(constant_);
   du_.resize(u_.size());
   for (size_t k = 0; k < u_.size(); ++k) {
     const double c = logistic(u_[k]);
-    du_[k] = v_[k] / ((1.0 - c) * dl_[k] + c * ds_[k]);
+    du_[k] = drift(v_states_, v_, k, c) / ((1.0 - c) * dl_[k] + c * ds_[k]);
   }
 
   // Index (paper eq. 1) with the inert solids at φ.
@@ -150,31 +157,45 @@ std::vector<double> AnalyticSteadyState::profile_u(double constant) const {
       break;
     case DiffusionForm::general: {
       // Classical RK4 on u′ = v/D(σ(u)) from the equator outward, nodes and midpoints tabulated.
-      auto f = [](double v, double dl, double ds, double uu) {
+      // At node (mid = false) or midpoint (mid = true) k: u′ = v(c)/D(c), c = σ(u).
+      auto f = [&](bool at_mid, int k, double uu) {
         const double c = logistic(uu);
-        return v / ((1.0 - c) * dl + c * ds);
+        const auto& dl = at_mid ? dl_mid_ : dl_;
+        const auto& ds = at_mid ? ds_mid_ : ds_;
+        const auto kk = static_cast<std::size_t>(k);
+        const double v = at_mid ? drift(v_states_mid_, v_mid_, kk, c) : drift(v_states_, v_, kk, c);
+        return v / ((1.0 - c) * dl[k] + c * ds[k]);
       };
       u[mid] = constant;
       for (int k = mid; k < m; ++k) {
         const double y = u[k];
-        const double k1 = f(v_[k], dl_[k], ds_[k], y);
-        const double k2 = f(v_mid_[k], dl_mid_[k], ds_mid_[k], y + 0.5 * h_ * k1);
-        const double k3 = f(v_mid_[k], dl_mid_[k], ds_mid_[k], y + 0.5 * h_ * k2);
-        const double k4 = f(v_[k + 1], dl_[k + 1], ds_[k + 1], y + h_ * k3);
+        const double k1 = f(false, k, y);
+        const double k2 = f(true, k, y + 0.5 * h_ * k1);
+        const double k3 = f(true, k, y + 0.5 * h_ * k2);
+        const double k4 = f(false, k + 1, y + h_ * k3);
         u[k + 1] = y + h_ / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
       }
       for (int k = mid; k > 0; --k) {
         const double y = u[k], s = -h_;
-        const double k1 = f(v_[k], dl_[k], ds_[k], y);
-        const double k2 = f(v_mid_[k - 1], dl_mid_[k - 1], ds_mid_[k - 1], y + 0.5 * s * k1);
-        const double k3 = f(v_mid_[k - 1], dl_mid_[k - 1], ds_mid_[k - 1], y + 0.5 * s * k2);
-        const double k4 = f(v_[k - 1], dl_[k - 1], ds_[k - 1], y + s * k3);
+        const double k1 = f(false, k, y);
+        const double k2 = f(true, k - 1, y + 0.5 * s * k1);
+        const double k3 = f(true, k - 1, y + 0.5 * s * k2);
+        const double k4 = f(false, k - 1, y + s * k3);
         u[k - 1] = y + s / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
       }
       break;
     }
   }
   return u;
+}
+
+double AnalyticSteadyState::drift(const std::vector<std::vector<double>>& by_state,
+                                  const std::vector<double>& v, std::size_t k, double c) const {
+  if (by_state.empty()) return v[k];
+  const auto& nodes = by_state[k];
+  if (nodes.size() == 1) return nodes[0];
+  const StateWeights w = state_weights(transport_.drift_states, c);
+  return (1.0 - w.upper) * nodes[w.lo] + w.upper * nodes[w.lo + 1];
 }
 
 double AnalyticSteadyState::concentration(double x) const {

@@ -6,6 +6,7 @@ tumbler_gtest(reduced_steady_state_test SOURCES steady_state_test.cpp LIBS reduc
 tumbler_gtest(reduced_transient_property_test SOURCES transient_property_test.cpp LIBS reduced
   LABEL fast TIMEOUT 300)
 tumbler_gtest(reduced_closure_pattern_test SOURCES closure_pattern_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
+tumbler_gtest(reduced_state_drift_test SOURCES state_drift_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
 tumbler_gtest(reduced_uncertainty_test SOURCES uncertainty_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
 
 if(TARGET tumbler)
@@ -59,4 +60,21 @@ if(TARGET tumbler)
     --drift ${PROJECT_SOURCE_DIR}/cases/reduced/closure_f30.h5 --fill 0.3 --json)
   set_tests_properties(reduced_predict_hdf5 PROPERTIES LABELS fast TIMEOUT 60
     PASS_REGULAR_EXPRESSION "\"pattern\": \"SLS\"")
+endif()
+
+if(TARGET tumbler)
+  # Drift by state: the R = 7 cm rough 2 mm 30 % ring-wall run's table at t = 13.65 s (its
+  # <run>_drift_state.csv). The model names the nodes it kept; --pool-states is the x-only model
+  # of the same passes; resampling is for x-only tables and is refused here.
+  set(state_table ${PROJECT_SOURCE_DIR}/cases/reduced/paper_rings_state_t13.csv)
+  add_test(NAME reduced_predict_by_state COMMAND tumbler predict --drift ${state_table} --radius 0.07 --fill 0.3 --json)
+  set_tests_properties(reduced_predict_by_state PROPERTIES LABELS fast TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "\"drift_model\": \"by state, nodes c_large = 0.1 \\(0 rows\\) 0.3 \\(2 rows\\) 0.5 \\(18 rows\\) 0.7 \\(4 rows\\); kept 3")
+  add_test(NAME reduced_predict_by_state_pooled COMMAND tumbler predict --drift ${state_table} --radius 0.07 --fill 0.3 --pool-states --json)
+  set_tests_properties(reduced_predict_by_state_pooled PROPERTIES LABELS fast TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "\"drift_model\": \"x only \\(the table by state's bins pooled\\)\"")
+  reduced_refuses(reduced_predict_by_state_no_uncertainty "--uncertainty = 8 is not available for a table by state"
+    predict --drift ${state_table} --radius 0.07 --fill 0.3 --uncertainty 8)
+  reduced_refuses(reduced_predict_by_state_min_passes "no composition bin has a row with state-min-passes = 1000000 passes"
+    predict --drift ${state_table} --radius 0.07 --fill 0.3 --state-min-passes 1e6)
 endif()

@@ -1,5 +1,6 @@
 // The Scharfetter–Gummel finite-volume scheme: Bernoulli identities, exact zero flux on the
-// discrete logistic profile, invariance of [0, 1], conservation, analytic Jacobian.
+// discrete logistic profile, invariance of [0, 1], conservation, analytic Jacobian; the random
+// fields include drift that depends on the local composition (Transport::drift_states).
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -15,6 +16,8 @@ namespace {
 // Random smooth fields: v = V Σ b_k sin(kπx/x_e + a_k), D_s = D(1 + 0.5 sin(...)) > 0.
 struct Fields {
   double v_amp, b1, b2, a1, d_large, d_small, tilt;
+  // Drift by state: v_b(x) = v(x)(1 + gain_b) + V bend_b cos(πx/x_e) at nodes c_b; none if empty.
+  std::vector<double> states, gain, bend;
 };
 
 rc::Gen<double> unit() {
@@ -30,6 +33,12 @@ Fields random_fields(bool c_dependent) {
   f.d_large = 1.0;
   f.d_small = c_dependent ? std::pow(10.0, *unit()) : 1.0;
   f.tilt = 0.5 * *unit();
+  const int nodes = *rc::gen::inRange(0, 4);
+  for (int b = 0; b < nodes; ++b) {
+    f.states.push_back((b + 0.5 + 0.4 * *unit()) / nodes);
+    f.gain.push_back(1.5 * *unit());
+    f.bend.push_back(*unit());
+  }
   return f;
 }
 
@@ -41,6 +50,11 @@ Transport transport(const Bed& bed, const Fields& f) {
   };
   t.diffusivity_large = [=](double x) { return d * f.d_large * (1.0 + f.tilt * x / xe); };
   t.diffusivity_small = [=](double x) { return d * f.d_small * (1.0 + f.tilt * x / xe); };
+  t.drift_states = f.states;
+  for (std::size_t b = 0; b < f.states.size(); ++b)
+    t.drift_by_state.push_back([=, base = t.drift](double x) {
+      return base(x) * (1.0 + f.gain[b]) + v * f.bend[b] * std::cos(pi * x / xe);
+    });
   return t;
 }
 
@@ -73,7 +87,7 @@ TEST(Bernoulli, LimitsAreUpwinding) {
 
 RC_GTEST_PROP(Scheme, ZeroFluxOnDiscreteLogisticProfile, ()) {
   const Bed bed = make_bed(0.07, 0.4);
-  const Fields f = random_fields(false);
+  const Fields f = random_fields(*rc::gen::arbitrary<bool>());
   const Transport t = transport(bed, f);
   const int n = 40;
   const FiniteVolumeModel model(bed, t, n, 0.5);

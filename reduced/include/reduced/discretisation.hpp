@@ -43,6 +43,11 @@ Grid make_grid(const Bed& bed, int cells);  // validates cells >= 4
 // Zero-flux ODE-free pieces of the scheme, evaluated once from the bed and the transport.
 struct FaceCoefficients {
   std::vector<double> area, drift, d_large, d_small;  // at interior faces 1..N-1 (index f-1)
+  // Drift by state (Transport::drift_states): the nodes and each node's drift at every face.
+  std::vector<double> states;
+  std::vector<std::vector<double>> drift_by_state;  // [node][face]
+  // v at face f for the face's mean share c̄, and dv/dc̄ (0 without states).
+  double drift_at(std::size_t f, double cbar, double* slope) const;
 };
 FaceCoefficients face_coefficients(const Bed& bed, const Transport& t, const Grid& g);
 std::vector<double> cell_volumes(const Bed& bed, const Grid& g);  // W_i = ∫_cell A_act dx

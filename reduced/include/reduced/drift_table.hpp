@@ -36,12 +36,19 @@ inline constexpr const char* kOptionalColumns[] = {"pass_period_small_s", "pass_
 // >= 0.5 nm), variances >= 0, periods in (0, 1e6] s, counts whole and >= 0; errors name the
 // file (and line, for CSV), the column, the row and the allowed range.
 void validate(const DriftTable& table);
+// The checks on each row alone (values and ranges), without those on the table's shape (row count,
+// increasing x): for the rows of one composition bin of a table by state (reduced/state_drift.hpp).
+void validate_rows(const DriftTable& table);
 
 // CSV fields must be plain decimal numbers (digits, an optional '.', an optional exponent):
 // hexadecimal, inf, nan and anything else strtod would take are refused, naming line and column.
 DriftTable read_drift_csv(const std::string& path);
 // The same from the text of a CSV table; `origin` names it in messages.
 DriftTable parse_drift_csv(const std::string& csv_text, const std::string& origin);
+// The same, with the rows checked one by one only (validate_rows).
+DriftTable parse_drift_rows(const std::string& csv_text, const std::string& origin);
+// A CSV file's text, refused beyond 8 MiB (no drift table is that long).
+std::string read_table_text(const std::string& path);
 // HDF5: 1-D double datasets in one group, /drift by default; the DEM's run file also holds the
 // drift windows /drift_early and /drift_late (docs/tumbler-scene.md). `group` is one plain name.
 DriftTable read_drift_hdf5(const std::string& path, const std::string& group = "drift");

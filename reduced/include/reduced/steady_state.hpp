@@ -3,6 +3,7 @@
 //   common D (D_L = D_S = D):      logit c = Ψ(x) + C,             Ψ = ∫₀ˣ v/D dx′
 //   proportional (D_L = r D_S):    r ln c − ln(1 − c) = Ψ_S(x) + C, Ψ_S = ∫₀ˣ v/D_S dx′
 //   otherwise:                     the ODE u′ = v/D(σ(u)), u(0) = C, integrated as a quadrature
+//                                  (also when v depends on c: u′ = v(x, σ(u))/D(σ(u)))
 // with C fixed by the large volume ∫ A_act c dx = φ ∫ A_act dx (a monotone 1-D root, GSL Brent).
 #pragma once
 
@@ -42,6 +43,10 @@ class AnalyticSteadyState {
   double h_;
   std::vector<double> x_, area_, psi_, v_, dl_, ds_;       // at fine nodes
   std::vector<double> v_mid_, dl_mid_, ds_mid_;            // at interval midpoints (ODE form)
+  // Drift by state (Transport::drift_states): each node's drift at the fine nodes and midpoints.
+  std::vector<std::vector<double>> v_states_, v_states_mid_;
+  double drift(const std::vector<std::vector<double>>& by_state, const std::vector<double>& v,
+               std::size_t k, double c) const;
   DiffusionForm form_ = DiffusionForm::common;
   double ratio_ = 1.0, constant_ = 0.0, index_ = 0.0;
   std::vector<double> u_, du_;                             // solution at the fine nodes

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <vector>
 
 #include "reduced/geometry.hpp"
 
@@ -25,7 +26,25 @@ struct Transport {
   // J_s = A c_s u_s − ∂x(D_s A c_s); after the common return current this adds
   // −(1/A) ∂x[A (D_L − D_S)] to v (docs §2.3). Off for fields given directly in Fickian form.
   bool kramers_moyal = false;
+  // Drift that depends on the local large share c as well (docs/reduced-model.md §13):
+  // v(x, c) = v_b(x) at the nodes c_b (increasing), linear in c between them and held beyond.
+  // Empty: v(x) = drift(x) for every c. When set, `drift` is only the reference for time scales.
+  std::vector<double> drift_states;
+  std::vector<std::function<double(double)>> drift_by_state;
+  bool depends_on_state() const { return !drift_states.empty(); }
 };
+
+// Weights of the nodes c_b at c: hat functions, held beyond the first and last node; at most two
+// non-zero, at indices `lo` and `lo + 1`, with slope d(weight of lo + 1)/dc (0 where held).
+struct StateWeights {
+  std::size_t lo = 0;
+  double upper = 0.0;  // weight of node lo + 1 (that of lo is 1 − upper)
+  double slope = 0.0;  // d upper / dc
+};
+StateWeights state_weights(const std::vector<double>& states, double c);
+
+// v(x, c): drift(x) without states, else the interpolation above.
+double drift_at(const Transport& t, double x, double c);
 
 // u_s = μ_s/T_s, D_s = σ_s²/(2T_s); kramers_moyal = true.
 Transport transport_from_passes(DriftSource source);
@@ -36,7 +55,14 @@ Transport scaled(const Transport& t, double s);
 // Species exchanged (c → 1 − c): v → −v, D_L ↔ D_S.
 Transport species_swapped(const Transport& t);
 
-// The drift entering the flux: v, plus the Kramers–Moyal term when the fields ask for it.
+// The drift entering the flux: v, plus the Kramers–Moyal term when the fields ask for it. The
+// diffusivities do not depend on c, so neither does that term: with states, each node's drift
+// gets the same term (`effective_drift_by_state`, one value per node).
 double effective_drift(const Bed& bed, const Transport& t, double x);
+double kramers_moyal_drift(const Bed& bed, const Transport& t, double x);
+std::vector<double> effective_drift_by_state(const Bed& bed, const Transport& t, double x);
+
+// Checks that states are increasing in [0, 1], one function per node; names the offending node.
+void validate_states(const Transport& t);
 
 }  // namespace reduced
