@@ -41,6 +41,7 @@ struct ModelOptions {
   reduced::PredictionSettings solver;
   reduced::StateModelSettings state;  // for a table by state (/drift_state)
   bool pool_states = false;           // a table by state taken as the x-only table of its passes
+  std::string state_departures;       // a table by state whose departures the x-only drift borrows
 };
 
 void add_model_options(CLI::App* cmd, ModelOptions& m) {
@@ -61,6 +62,11 @@ void add_model_options(CLI::App* cmd, ModelOptions& m) {
                 "with a table by state: pool its composition bins and predict with the x-only model of "
                 "the same passes (the side-by-side comparison)")
       ->needs(drift);
+  cmd->add_option("--state-departures", m.state_departures,
+                  "a table by state (a run file's /drift_state, or <run>_drift_state.csv) of another run "
+                  "of the same bed: its bins' departures from its pooled drift are added to the x-only "
+                  "--drift table's drift")
+      ->check(CLI::ExistingFile)->needs(drift);
   cmd->add_option("--radius", m.radius, "tumbler radius R [m] (with --drift RUN.h5: the run's)")->capture_default_str();
   cmd->add_option("--fill", m.fill, "fill fraction f, in (0, 1) (with --drift RUN.h5: the run's achieved fill)")
       ->capture_default_str();
@@ -105,12 +111,15 @@ void resolve_from_run_file(CLI::App* cmd, ModelOptions& m, bool override_file) {
 // also gives the x-only table of the same passes (`table`), for --uncertainty's refusal and reports.
 struct DriftInput {
   std::optional<reduced::DriftTable> table;
-  std::optional<reduced::StateDriftTable> by_state;
+  std::optional<reduced::StateDriftTable> by_state, departures;
 };
 DriftInput drift_input_for(const ModelOptions& m, const reduced::Bed& bed) {
   DriftInput in;
   if (m.drift.empty()) return in;
   if (reduced::is_state_drift_table(m.drift, m.drift_group)) {
+    if (!m.state_departures.empty())
+      throw std::invalid_argument("--state-departures = " + m.state_departures + " needs an x-only --drift table; " +
+                                  m.drift + " (" + m.drift_group + ") is a table by state already");
     in.by_state = reduced::read_state_drift_table(m.drift, m.drift_group);
     for (const auto& bin : in.by_state->bins) reduced::check_fits(bin, bed);
     in.table = reduced::pooled(*in.by_state);
@@ -118,24 +127,32 @@ DriftInput drift_input_for(const ModelOptions& m, const reduced::Bed& bed) {
   }
   in.table = reduced::read_drift_table(m.drift, m.drift_group);
   reduced::check_fits(*in.table, bed);
+  if (!m.state_departures.empty()) {
+    in.departures = reduced::read_state_drift_table(m.state_departures, "drift_state");
+    for (const auto& bin : in.departures->bins) reduced::check_fits(bin, bed);
+  }
   return in;
 }
 
 reduced::Transport transport_for(const ModelOptions& m, const reduced::Bed& bed, const DriftInput& in) {
   if (in.by_state && !m.pool_states) return reduced::transport_from_state_table(*in.by_state, m.state);
+  if (in.departures)
+    return reduced::with_state_departures(reduced::transport_from_passes(reduced::interpolated_passes(*in.table)),
+                                          *in.departures, m.state);
   if (in.table) return reduced::transport_from_passes(reduced::interpolated_passes(*in.table));
   return reduced::closure_transport(bed, m.closure);
 }
 
 // "x only", or the composition nodes the state model kept and their measured rows.
 std::string drift_model_text(const ModelOptions& m, const DriftInput& in, const reduced::Transport& t) {
-  if (!in.by_state) return m.drift.empty() ? "closure" : "x only";
+  if (!in.by_state && !in.departures) return m.drift.empty() ? "closure" : "x only";
   if (m.pool_states) return "x only (the table by state's bins pooled)";
-  std::string s = "by state, nodes c_large =";
-  const auto rows = reduced::measured_rows(*in.by_state, m.state);
-  for (std::size_t b = 0; b < in.by_state->states.size(); ++b) {
+  const reduced::StateDriftTable& st = in.by_state ? *in.by_state : *in.departures;
+  std::string s = in.by_state ? "by state, nodes c_large =" : "x only + departures by state of " + st.origin + ", nodes c_large =";
+  const auto rows = reduced::measured_rows(st, m.state);
+  for (std::size_t b = 0; b < st.states.size(); ++b) {
     char one[64];
-    std::snprintf(one, sizeof one, " %.2g (%d rows)", in.by_state->states[b], rows[b]);
+    std::snprintf(one, sizeof one, " %.2g (%d rows)", st.states[b], rows[b]);
     s += one;
   }
   s += "; kept " + std::to_string(t.drift_states.size()) + " with rows of >= " +
@@ -266,10 +283,9 @@ void add_predict_command(CLI::App& root) {
         dem::claim_output({o->plots + suffix, dem::OutputKind::png}, o->force, {m.drift});
     const reduced::Bed bed = reduced::make_bed(m.radius, m.fill);
     const DriftInput in = drift_input_for(m, bed);
-    if (in.by_state && !m.pool_states && o->uncertainty > 0)
+    if ((in.departures || (in.by_state && !m.pool_states)) && o->uncertainty > 0)
       throw std::invalid_argument("--uncertainty = " + std::to_string(o->uncertainty) +
-                                  " is not available for a table by state (" + m.drift_group +
-                                  "): it resamples x-only tables");
+                                  " is not available with drift by state: it resamples x-only tables");
     const reduced::Transport t = transport_for(m, bed, in);
     const std::string drift_model = drift_model_text(m, in, t);
     const reduced::Prediction p = reduced::predict(bed, t, m.large_fraction, m.solver);

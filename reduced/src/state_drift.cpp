@@ -250,9 +250,15 @@ std::vector<int> measured_rows(const StateDriftTable& t, const StateModelSetting
 }
 
 Transport transport_from_state_table(const StateDriftTable& t, const StateModelSettings& s) {
+  return with_state_departures(transport_from_passes(interpolated_passes(pooled(t))), t, s);
+}
+
+Transport with_state_departures(const Transport& base, const StateDriftTable& t, const StateModelSettings& s) {
   require_non_negative("state-min-passes", s.min_passes, "");
+  if (base.depends_on_state())
+    throw std::invalid_argument(t.origin + ": the transport it would be added to depends on the state already");
   const DriftTable all = pooled(t);
-  Transport tr = transport_from_passes(interpolated_passes(all));
+  Transport tr = base;
   // v_b at every pooled row where bin b is measured (NaN elsewhere).
   const std::size_t nb = t.bins.size(), nx = all.x_m.size();
   std::vector<std::vector<double>> v(nb, std::vector<double>(nx, NAN));
@@ -288,7 +294,7 @@ Transport transport_from_state_table(const StateDriftTable& t, const StateModelS
     }
     tr.drift_states.push_back(t.states[b]);
     auto spline = std::make_shared<gsl::Spline>(all.x_m, departure);
-    tr.drift_by_state.push_back([spline, base = tr.drift](double x) { return base(x) + (*spline)(x); });
+    tr.drift_by_state.push_back([spline, reference = tr.drift](double x) { return reference(x) + (*spline)(x); });
   }
   return tr;
 }

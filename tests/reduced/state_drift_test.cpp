@@ -247,3 +247,29 @@ RC_GTEST_PROP(StateDrift, SwappingSpeciesNegatesTheIndex, ()) {
   const AnalyticSteadyState s(bed, t, phi, 2048), w(bed, species_swapped(t), 1.0 - phi, 2048);
   RC_ASSERT(std::fabs(s.index() + w.index()) < 1e-9);
 }
+
+TEST(StateDrift, BorrowedDeparturesAreTheSourcesOwn) {
+  // Another scene's x-only drift plus this table's departures: at every row and node,
+  // v(x, c_b) − v_base(x) is the bin's measured drift minus the table's pooled drift.
+  const std::string text = std::string(kHeader) +
+                           "0.3,-0.02,1e-4,3e-3,1e-5,1e-5,1.5,1.4,1.6,100,100\n"
+                           "0.3,0.02,2e-4,-3e-3,1e-5,1e-5,1.5,1.4,1.6,100,100\n"
+                           "0.7,-0.02,-1e-4,1e-3,1e-5,1e-5,1.5,1.5,1.5,300,100\n"
+                           "0.7,0.02,0,-2e-3,1e-5,1e-5,1.5,1.5,1.5,100,50\n";
+  const StateDriftTable t = parse_state_drift_csv(text, "t.csv");
+  const DriftTable p = pooled(t);
+  Transport base;
+  base.drift = [](double x) { return 1e-4 * x; };
+  base.diffusivity_large = base.diffusivity_small = [](double) { return 1e-6; };
+  const Transport borrowed = with_state_departures(base, t);
+  ASSERT_EQ(borrowed.drift_states, t.states);
+  for (std::size_t b = 0; b < 2; ++b)
+    for (std::size_t i = 0; i < 2; ++i) {
+      const DriftTable& r = t.bins[b];
+      const double bin = r.mean_dx_large_m[i] / r.pass_period_large_s[i] - r.mean_dx_small_m[i] / r.pass_period_small_s[i];
+      const double all = p.mean_dx_large_m[i] / p.pass_period_large_s[i] - p.mean_dx_small_m[i] / p.pass_period_small_s[i];
+      EXPECT_NEAR(drift_at(borrowed, r.x_m[i], t.states[b]) - base.drift(r.x_m[i]), bin - all, 1e-15);
+    }
+  EXPECT_EQ(borrowed.diffusivity_large(0.01), 1e-6);
+  EXPECT_THROW(with_state_departures(borrowed, t), std::invalid_argument);  // already by state
+}

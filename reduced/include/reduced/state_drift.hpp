@@ -48,6 +48,13 @@ struct StateModelSettings {
 // Bins measured nowhere are left out. Refused: half tables (x >= 0 only), no bin measured.
 Transport transport_from_state_table(const StateDriftTable& table, const StateModelSettings& settings = {});
 
+// The same departures Δ_b(x), measured on `source`, added to another transport's drift: a scene
+// whose short run gave only an x-only table borrows the composition dependence of a scene that was
+// run through its segregation (docs/agreement.md, "Drift by state"). `base` keeps its diffusivities.
+// transport_from_state_table(t) is with_state_departures(x-only transport of pooled(t), t).
+Transport with_state_departures(const Transport& base, const StateDriftTable& source,
+                                const StateModelSettings& settings = {});
+
 // How many rows of each bin counted as measured (for reports), in the order of `states`.
 std::vector<int> measured_rows(const StateDriftTable& table, const StateModelSettings& settings = {});
 
