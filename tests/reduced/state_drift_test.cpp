@@ -5,6 +5,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -164,6 +165,8 @@ TEST(StateDrift, SteadyStateMatchesItsClosedForm) {
     err.push_back(e);
   }
   const double order = std::log2(err[1] / err[2]);
+  std::printf("state-dependent steady state: max error %.3g %.3g %.3g at N = 50 100 200, order %.3f; ODE vs closed form %.2g\n",
+              err[0], err[1], err[2], order, worst);
   EXPECT_GT(order, 1.8) << err[0] << " " << err[1] << " " << err[2];
   EXPECT_LT(order, 2.2);
   // The transient ends on the discrete steady state.
