@@ -97,7 +97,8 @@ RunRecord evaluate_run(const std::string& file, const AgreementSettings& s) {
   // A pass counts by its entry time and closes at its next entry, within a turn: the early table
   // is final one turn after its last entry time, which is the DEM time its prediction needs.
   const double early_final = s.early_to_s + 60.0 / d.c.rpm;
-  const std::pair<const char*, double> windows[] = {{"drift_early", early_final}, {"drift_late", t_end}, {"drift", t_end}};
+  const std::pair<const char*, double> windows[] = {
+      {"drift_early", early_final}, {"drift_late", t_end}, {"drift", t_end}, {"drift_state", t_end}};
   for (const auto& [group, end] : windows) {
     WindowRecord w;
     w.prediction = predict_window(d, group, s);
@@ -237,7 +238,7 @@ std::string agreement_csv(const std::vector<RunRecord>& runs) {
        "ratio_agrees,agrees,window_end_s,dem_I_at_window_end,time_share\n";
   auto g = [](double v) { return std::isfinite(v) ? formatted("%.6g", v) : std::string(); };
   auto b = [](bool v) { return std::string(v ? "true" : "false"); };
-  const char* names[] = {"early", "late", "whole"};
+  const char* names[] = {"early", "late", "whole", "state"};
   for (const auto& r : runs) {
     const DemResult& d = r.dem;
     const bool settled = d.settled.settled;

@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <cstdint>
 #include <exception>
+#include <optional>
 #include <stdexcept>
 
 #include "dem/io/run_file.hpp"
 #include "reduced/drift_table.hpp"
 #include "reduced/pattern.hpp"
+#include "reduced/state_drift.hpp"
 
 namespace pipeline {
 
@@ -33,7 +35,9 @@ WindowPrediction predict_window(const DemResult& dem, const std::string& group, 
     w.passes = dem::read_attribute_double(f, group + "_passes");
   }
   char label[96];
+  const bool by_state = group == "drift_state";
   if (group == "drift") std::snprintf(label, sizeof label, "whole run");
+  else if (by_state) std::snprintf(label, sizeof label, "by state (whole run)");
   else if (std::isinf(w.to)) std::snprintf(label, sizeof label, "%s (entries t >= %.3g s)", group == "drift_late" ? "late" : group.c_str(), w.from);
   else std::snprintf(label, sizeof label, "%s (entries %.3g-%.3g s)", group == "drift_early" ? "early" : group.c_str(), w.from, w.to);
   w.label = label;
@@ -48,7 +52,9 @@ WindowPrediction predict_window(const DemResult& dem, const std::string& group, 
     if (w.x.empty()) throw std::runtime_error("the table has no rows");  // written empty: no bin qualified
   } catch (const std::exception& e) {
     w.error = "no /" + group + " table" +
-              (dem::has_attribute(f, "drift_windows") ? " (" + dem::read_attribute_string(f, "drift_windows") + ")"
+              (by_state ? (dem::has_attribute(f, "drift_state") ? " (" + dem::read_attribute_string(f, "drift_state") + ")"
+                                                                 : " (run predates the drift by state)")
+               : dem::has_attribute(f, "drift_windows") ? " (" + dem::read_attribute_string(f, "drift_windows") + ")"
                : group != "drift" && !dem::has_attribute(f, group + "_from_s") ? " (run predates the drift windows)"
                : group != "drift" ? " (" + std::to_string(static_cast<long long>(w.passes)) +
                                         " passes entered; no bin with 5 of each species)"
@@ -60,15 +66,24 @@ WindowPrediction predict_window(const DemResult& dem, const std::string& group, 
   try {
     const double fill = s.achieved_fill ? dem.fill_achieved : dem.c.fill;
     const reduced::Bed bed = reduced::make_bed(dem.c.radius, fill);
-    const reduced::DriftTable table = reduced::read_drift_table(f, group);
+    // By state: the model of docs/reduced-model.md §13 with its default rows; the pooled table
+    // stands for the x-only checks. The resampling is for x-only tables.
+    const std::optional<reduced::StateDriftTable> states =
+        by_state ? std::optional(reduced::read_state_drift_hdf5(f, group)) : std::nullopt;
+    const reduced::DriftTable table = states ? reduced::pooled(*states) : reduced::read_drift_table(f, group);
     reduced::check_fits(table, bed);
-    const reduced::Transport tr = reduced::transport_from_passes(reduced::interpolated_passes(table));
+    const reduced::Transport tr = states ? reduced::transport_from_state_table(*states)
+                                         : reduced::transport_from_passes(reduced::interpolated_passes(table));
     reduced::PredictionSettings ps;
     ps.cells = s.cells;
     ps.rel_tol = s.rel_tol;
     ps.abs_tol = s.abs_tol;
     w.prediction = reduced::predict(bed, tr, dem.large_share(), ps);
     w.ok = true;
+    if (states) {
+      w.spread_error = "no resampling for drift by state";
+      return w;
+    }
     try {
       w.spread = reduced::predict_spread(bed, table, dem.large_share(), ps, s.uncertainty_samples,
                                          static_cast<std::uint64_t>(s.uncertainty_seed));

@@ -27,6 +27,11 @@ set(_pipeline_run ${CMAKE_BINARY_DIR}/test-output/pipeline-quick/run.h5)
 tumbler_cli_test(predict_takes_the_run_files_bed ARGS predict --drift ${_pipeline_run} LABEL verify TIMEOUT 60)
 set_tests_properties(predict_takes_the_run_files_bed PROPERTIES FIXTURES_REQUIRED pipeline_run
   PASS_REGULAR_EXPRESSION "R = 0.02 m.*R from run file \\(case tumbler.radius_m\\); f from run file \\(achieved_fill")
+# A run file's /drift_state goes through the model by state (docs/reduced-model.md §13).
+tumbler_cli_test(predict_by_state_from_a_run_file ARGS predict --drift ${_pipeline_run} --drift-group drift_state
+  LABEL verify TIMEOUT 60)
+set_tests_properties(predict_by_state_from_a_run_file PROPERTIES FIXTURES_REQUIRED pipeline_run
+  PASS_REGULAR_EXPRESSION "pattern +SLS.*drift +by state, nodes c_large = [^\n]*kept [1-5] with rows of >= 30 passes")
 tumbler_cli_test(predict_refuses_a_radius_the_run_file_contradicts ARGS predict --drift ${_pipeline_run} --radius 0.07
   LABEL verify TIMEOUT 60)
 set_tests_properties(predict_refuses_a_radius_the_run_file_contradicts PROPERTIES FIXTURES_REQUIRED pipeline_run

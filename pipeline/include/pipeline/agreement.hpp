@@ -16,7 +16,8 @@ namespace pipeline {
 // within the whole run's counts, predictions within perfect-band bounds, report and pictures).
 void check_pipeline(verify::Report& rep, const PipelineResult& r);
 
-// One finished run against its predictions: the early, late and whole-run windows, in that order.
+// One finished run against its predictions: the early, late and whole-run windows and the whole
+// run's drift by state (docs/reduced-model.md §13), in that order.
 struct WindowRecord {
   WindowPrediction prediction;
   Comparison comparison;
