@@ -24,6 +24,7 @@
 #include "dem/peers/frame_series.hpp"
 #include "dem/peers/lammps_dump.hpp"
 #include "dem/tumbler/rough_wall.hpp"
+#include "dem/tumbler/run_results.hpp"
 #include "dem/tumbler/trajectory_output.hpp"
 
 namespace dem {
@@ -37,27 +38,11 @@ std::string num(double v) {
   return b;
 }
 
-std::string base_of(const std::string& h5) {
-  const fs::path p(h5);
-  return (p.parent_path() / p.stem()).string();
-}
-
 std::string random_id() {
   std::random_device rd;
   char w[40];
   std::snprintf(w, sizeof w, "%08x%08x%08x%08x", rd(), rd(), rd(), rd());
   return w;
-}
-
-// What `tumbler run` writes beside its run file (run.cpp, side_outputs), claimed the same way.
-std::vector<std::string> side_outputs(const std::string& h5, double rpm) {
-  const std::string b = base_of(h5);
-  std::vector<std::string> out;
-  for (const char* s : {"_surface.png", "_section.png", "_index.png", "_profiles.png", "_trajectories_top.png",
-                        "_trajectories_side.png", "_drift.csv", "_drift_state.csv"})
-    out.push_back(b + s);
-  for (const auto& w : standard_windows(rpm)) out.push_back(b + "_" + w.name + ".csv");
-  return out;
 }
 
 void claim_outputs(const ImportLammpsOptions& o, const Case& c) {
@@ -292,7 +277,7 @@ void Import::finish(std::uint64_t k_end, const Particles& p, bool processed) {
   const DriftColumns drift = tracker_->table();
   s.passes = tracker_->passes();
   file_->write_table("drift", drift_columns(drift), {{"passes", static_cast<std::int64_t>(s.passes)}});
-  const std::string b = base_of(o_.output);
+  const std::string b = run_base(o_.output);
   if (!drift.x_m.empty()) write_drift_csv(b + "_drift.csv", drift);
   for (std::size_t w = 0; w < tracker_->windows().size(); ++w) {
     const EntryWindow& win = tracker_->windows()[w];

@@ -88,24 +88,6 @@ bool state_is_finite(const Particles& p) {
   return true;
 }
 
-std::string base_of(const std::string& h5) {
-  const fs::path p(h5);
-  return (p.parent_path() / p.stem()).string();
-}
-
-// What a run writes beside its run file: pictures and drift tables (the whole run's and each
-// window's). An earlier run's are never overwritten without --force, and --force removes them,
-// so that none can pass for the new run's.
-std::vector<std::string> side_outputs(const std::string& h5, double rpm) {
-  const std::string b = base_of(h5);
-  std::vector<std::string> out;
-  for (const char* suffix : {"_surface.png", "_section.png", "_index.png", "_profiles.png", "_trajectories_top.png",
-                             "_trajectories_side.png", "_drift.csv", "_drift_state.csv"})
-    out.push_back(b + suffix);
-  for (const auto& w : standard_windows(rpm)) out.push_back(b + "_" + w.name + ".csv");
-  return out;
-}
-
 std::string fmt_time(double s) {
   char b[32];
   if (s >= 3600) std::snprintf(b, sizeof b, "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
@@ -680,10 +662,8 @@ void CaseRun::save_stopped() {
   if (tracker_.windows_recorded())
     for (std::size_t w = 0; w < tracker_.windows().size(); ++w)
       if (const DriftColumns d = tracker_.window_table(w); !d.x_m.empty())
-        write_drift_csv(base_of(o_.output) + "_" + tracker_.windows()[w].name + ".csv", d);
-  if (tracker_.state_recorded())
-    if (const auto st = tracker_.state_table(); !st.c_large.empty())
-      write_state_csv(base_of(o_.output) + "_drift_state.csv", st);
+        write_drift_csv(run_base(o_.output) + "_" + tracker_.windows()[w].name + ".csv", d);
+  write_state_drift_csv(tracker_, run_base(o_.output));
   log_ << "stopped after " << since_start() << " s wall at t = " << tk(sim_->steps() - st_.rotation_step0)
        << " s; resume with --resume\n";
 }
@@ -723,7 +703,7 @@ void CaseRun::write_outputs(const std::vector<double>& t) {
   const DriftColumns drift = tracker_.table();
   sum_.passes = tracker_.passes();
   file_->write_table("drift", drift_columns(drift), {{"passes", static_cast<std::int64_t>(sum_.passes)}});
-  if (!drift.x_m.empty()) write_drift_csv(base_of(o_.output) + "_drift.csv", drift);
+  if (!drift.x_m.empty()) write_drift_csv(run_base(o_.output) + "_drift.csv", drift);
   // The drift windows (docs/tumbler-scene.md, "Drift windows"): /drift_early, /drift_late and
   // <run>_drift_early.csv, <run>_drift_late.csv, with the window bounds as root attributes.
   if (!tracker_.windows_recorded()) {
@@ -741,10 +721,10 @@ void CaseRun::write_outputs(const std::vector<double>& t) {
       if (w == 0) sum_.early_passes = tracker_.window_passes(w);
       else sum_.late_passes = tracker_.window_passes(w);
       file_->write_table(win.name, drift_columns(d), {{"passes", static_cast<std::int64_t>(tracker_.window_passes(w))}});
-      if (!d.x_m.empty()) write_drift_csv(base_of(o_.output) + "_" + win.name + ".csv", d);
+      if (!d.x_m.empty()) write_drift_csv(run_base(o_.output) + "_" + win.name + ".csv", d);
     }
   }
-  write_state_drift(*file_, tracker_, base_of(o_.output));  // /drift_state (docs/tumbler-scene.md)
+  write_state_drift(*file_, tracker_, run_base(o_.output));  // /drift_state (docs/tumbler-scene.md)
   // Averaged trajectories: /trajectories, /trajectory_starts and the two views.
   std::vector<AveragedTrajectory> trajectories;
   if (traj_.recorded()) trajectories = traj_.result();
@@ -764,7 +744,7 @@ void CaseRun::write_outputs(const std::vector<double>& t) {
   // a full disk) is reported and the run still completes.
   const auto prof = axial_profile(S.particles(), planes_);
   try {
-    const std::string b = base_of(o_.output);
+    const std::string b = run_base(o_.output);
     surface_view_png(b + "_surface.png", S.particles(), c_.radius);
     cross_section_png(b + "_section.png", S.particles(), c_.radius);
     plot_series_png(b + "_index.png", "axial segregation index", "t [s]", "I", t,

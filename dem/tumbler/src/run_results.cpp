@@ -1,5 +1,7 @@
 #include "dem/tumbler/run_results.hpp"
 
+#include <filesystem>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -76,6 +78,26 @@ void write_state_drift(RunFile& file, const PassTracker& tracker, const std::str
   file.write_table("drift_state", cols, {{"passes", static_cast<std::int64_t>(recorded ? tracker.state_passes() : 0)}});
   if (!recorded) file.set_attribute("drift_state", std::string("not recorded: resumed from a checkpoint that predates it"));
   else if (!st.c_large.empty()) write_state_csv(base + "_drift_state.csv", st);
+}
+
+void write_state_drift_csv(const PassTracker& tracker, const std::string& base) {
+  if (!tracker.state_recorded()) return;
+  if (const auto st = tracker.state_table(); !st.c_large.empty()) write_state_csv(base + "_drift_state.csv", st);
+}
+
+std::string run_base(const std::string& h5) {
+  const std::filesystem::path p(h5);
+  return (p.parent_path() / p.stem()).string();
+}
+
+std::vector<std::string> side_outputs(const std::string& h5, double rpm) {
+  const std::string b = run_base(h5);
+  std::vector<std::string> out;
+  for (const char* suffix : {"_surface.png", "_section.png", "_index.png", "_profiles.png", "_trajectories_top.png",
+                             "_trajectories_side.png", "_drift.csv", "_drift_state.csv"})
+    out.push_back(b + suffix);
+  for (const auto& w : standard_windows(rpm)) out.push_back(b + "_" + w.name + ".csv");
+  return out;
 }
 
 }  // namespace dem

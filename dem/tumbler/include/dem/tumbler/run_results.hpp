@@ -3,6 +3,9 @@
 // through these, so a run file from either code means the same thing.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "dem/analysis/drift.hpp"
 #include "dem/io/run_file.hpp"
 #include "dem/tumbler/case.hpp"
@@ -23,5 +26,16 @@ Columns drift_columns(const DriftColumns& d);
 // marked "not recorded" when the tracker resumed from a checkpoint that predates it) and, when it
 // has rows, as <base>_drift_state.csv (docs/tumbler-scene.md, "Drift by state").
 void write_state_drift(RunFile& file, const PassTracker& tracker, const std::string& base);
+// <base>_drift_state.csv alone, when the tracker recorded the table and it has rows (a run's chunk
+// stops write it so that the table so far can be used before the run ends).
+void write_state_drift_csv(const PassTracker& tracker, const std::string& base);
+
+// A run file's path without its extension (out/a.h5 → out/a): the stem of what is written beside it.
+std::string run_base(const std::string& h5);
+// What a run writes beside its run file: pictures and drift tables (the whole run's, each
+// window's, by state). `tumbler run` and `tumbler import-lammps` claim exactly these, so an earlier
+// run's are never overwritten without --force, and --force removes them, so that none can pass for
+// the new run's.
+std::vector<std::string> side_outputs(const std::string& h5, double rpm);
 
 }  // namespace dem
