@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "dem/io/outputs.hpp"
@@ -24,7 +25,7 @@ void add_verify_agreement(CLI::App& verify_cmd) {
   struct Options {
     bool quick = false, force = false;
     std::vector<std::string> cases, runs;
-    std::string out = "agreement-quick", settings, output, csv;
+    std::string out = "agreement-quick", settings, output, csv, state_source;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = verify_cmd.add_subcommand("agreement", "DEM against the reduced model's blind prediction "
@@ -39,6 +40,10 @@ void add_verify_agreement(CLI::App& verify_cmd) {
   cmd->add_option("--out", o->output, "--runs: also write the table to this markdown file")->needs(runs);
   cmd->add_option("--csv", o->csv, "--runs: also write one row per run and window to this CSV file "
                                     "(docs/data/agreement-runs.csv)")->needs(runs);
+  cmd->add_option("--state-source", o->state_source,
+                  "--runs: a finished run file whose /drift_state lends its departures by composition to the "
+                  "early tables of the other runs of the same radius and fill (window 'borrowed')")
+      ->check(CLI::ExistingFile)->needs(runs);
   cmd->add_flag("--force", o->force, "replace an existing --out or --csv this command wrote");
   cmd->callback([o] {
     if (!o->quick && o->runs.empty())
@@ -72,8 +77,10 @@ void add_verify_agreement(CLI::App& verify_cmd) {
       dem::claim_output({o->output, dem::OutputKind::text, first_line(agreement_table({}, {}, {}, s))}, o->force, o->runs);
     if (!o->csv.empty()) dem::claim_output({o->csv, dem::OutputKind::text, first_line(agreement_csv({}))}, o->force, o->runs);
     std::vector<std::string> running, failed;
-    const std::vector<RunRecord> records = evaluate_runs(o->runs, s, running, failed);
-    const std::string table = agreement_table(records, running, failed, s);
+    const std::optional<StateSource> source =
+        o->state_source.empty() ? std::nullopt : std::optional(read_state_source(o->state_source, s));
+    const std::vector<RunRecord> records = evaluate_runs(o->runs, s, running, failed, source ? &*source : nullptr);
+    const std::string table = agreement_table(records, running, failed, s, o->state_source);
     std::cout << table;
     if (!o->output.empty()) reduced::write_text_atomically(o->output, table);
     if (!o->csv.empty()) reduced::write_text_atomically(o->csv, agreement_csv(records));

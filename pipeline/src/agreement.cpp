@@ -88,7 +88,7 @@ double index_before(const DemResult& d, double end, double span) {
 
 }  // namespace
 
-RunRecord evaluate_run(const std::string& file, const AgreementSettings& s) {
+RunRecord evaluate_run(const std::string& file, const AgreementSettings& s, const StateSource* source) {
   RunRecord r;
   r.file = file;
   r.dem = read_dem_result(file, s);
@@ -107,6 +107,22 @@ RunRecord evaluate_run(const std::string& file, const AgreementSettings& s) {
     w.window_end_s = end;
     w.dem_index_at_window_end = index_before(d, end, s.persistence_average_s);
     w.blind = d.settled.settled && end < t_end;
+    r.windows.push_back(std::move(w));
+  }
+  if (source) {
+    WindowRecord w;
+    const std::string refused = borrowing_refused(d, *source);
+    w.applies = refused.empty();
+    if (w.applies) {
+      w.prediction = predict_borrowed(d, *source, s);
+      w.comparison = compare(d, w.prediction);
+      w.verdict = judge(d, w.comparison, s);
+    } else {
+      w.prediction.error = "not borrowed: " + refused;
+    }
+    w.window_end_s = early_final;
+    w.dem_index_at_window_end = index_before(d, early_final, s.persistence_average_s);
+    w.blind = d.settled.settled && early_final < t_end;
     r.windows.push_back(std::move(w));
   }
   return r;
@@ -147,7 +163,7 @@ Skill skill(const std::vector<RunRecord>& runs, std::size_t window) {
   // pattern (I = 0) and does not agree.
   std::vector<const RunRecord*> settled;
   for (const auto& r : runs)
-    if (r.dem.settled.settled) settled.push_back(&r);
+    if (r.dem.settled.settled && window < r.windows.size() && r.windows[window].applies) settled.push_back(&r);
   k.runs = settled.size();
   if (k.runs < 2) return k;  // the constant baseline needs another run
   double sum_model = 0, sum_persistence = 0, sum_constant = 0, worst_share = 0;
@@ -173,7 +189,8 @@ Skill skill(const std::vector<RunRecord>& runs, std::size_t window) {
 }
 
 std::vector<RunRecord> evaluate_runs(const std::vector<std::string>& runs_dirs, const AgreementSettings& s,
-                                     std::vector<std::string>& running, std::vector<std::string>& failed) {
+                                     std::vector<std::string>& running, std::vector<std::string>& failed,
+                                     const StateSource* source) {
   std::vector<RunRecord> runs;
   for (const auto& dir : runs_dirs) {
     std::vector<std::string> done, going;
@@ -187,7 +204,7 @@ std::vector<RunRecord> evaluate_runs(const std::vector<std::string>& runs_dirs, 
     running.insert(running.end(), going.begin(), going.end());
     for (const auto& f : done) {
       try {
-        runs.push_back(evaluate_run(f, s));
+        runs.push_back(evaluate_run(f, s, source));
       } catch (const std::exception& e) {
         failed.push_back(fs::path(f).stem().string() + ": " + e.what());
       }
@@ -197,7 +214,8 @@ std::vector<RunRecord> evaluate_runs(const std::vector<std::string>& runs_dirs, 
 }
 
 std::string agreement_table(const std::vector<RunRecord>& runs, const std::vector<std::string>& running,
-                            const std::vector<std::string>& failed, const AgreementSettings& s) {
+                            const std::vector<std::string>& failed, const AgreementSettings& s,
+                            const std::string& state_source) {
   std::ostringstream t;
   t << "| run | wall | fill | seed | t [s] | DEM I_inf ± error | predicted, early | predicted, late | whole run (info) | pattern agrees e / l | ΔI e / l | t_half ratio e / l | agrees (all criteria) e / l |\n"
     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
@@ -211,8 +229,9 @@ std::string agreement_table(const std::vector<RunRecord>& runs, const std::vecto
        "\"whole run\" is the prediction from /drift (all entries), for information only.\n\n";
   t << "| window | settled runs | agree | mean \\|ΔI\\| (model) | persistence | constant | skill (beats both) | DEM time used / to settle (worst) |\n"
     << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  const char* names[] = {"early", "late"};
-  for (std::size_t w = 0; w < 2; ++w) {
+  const std::string names[] = {"early", "late", "", "", "early + state of " + fs::path(state_source).stem().string()};
+  for (std::size_t w : {std::size_t{0}, std::size_t{1}, kBorrowedWindow}) {
+    if (w == kBorrowedWindow && state_source.empty()) break;
     const Skill k = skill(runs, w);
     t << "| " << names[w] << " | " << k.runs << (k.failed ? " (" + std::to_string(k.failed) + " without a prediction)" : "")
       << " | " << k.agreeing << " | ";
@@ -238,12 +257,13 @@ std::string agreement_csv(const std::vector<RunRecord>& runs) {
        "ratio_agrees,agrees,window_end_s,dem_I_at_window_end,time_share\n";
   auto g = [](double v) { return std::isfinite(v) ? formatted("%.6g", v) : std::string(); };
   auto b = [](bool v) { return std::string(v ? "true" : "false"); };
-  const char* names[] = {"early", "late", "whole", "state"};
+  const char* names[] = {"early", "late", "whole", "state", "borrowed"};
   for (const auto& r : runs) {
     const DemResult& d = r.dem;
     const bool settled = d.settled.settled;
     for (std::size_t w = 0; w < r.windows.size(); ++w) {
       const WindowRecord& x = r.windows[w];
+      if (!x.applies) continue;
       const WindowPrediction& p = x.prediction;
       o << fs::path(r.file).stem().string() << ',' << g(d.c.radius) << ',' << (d.c.wall == dem::WallKind::rough ? "rough" : "smooth")
         << ',' << (d.c.wall == dem::WallKind::rough ? g(d.c.wall_particle_diameter * 1e3) : std::string()) << ',' << g(d.c.fill)

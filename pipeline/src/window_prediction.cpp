@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdint>
 #include <exception>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
@@ -90,6 +91,52 @@ WindowPrediction predict_window(const DemResult& dem, const std::string& group, 
     } catch (const std::exception& e) {
       w.spread_error = e.what();
     }
+  } catch (const std::exception& e) {
+    w.error = std::string("reduced prediction failed: ") + e.what();
+  }
+  return w;
+}
+
+StateSource read_state_source(const std::string& run_file, const AgreementSettings& s) {
+  StateSource src;
+  src.dem = read_dem_result(run_file, s);
+  src.table = reduced::read_state_drift_hdf5(run_file, "drift_state");
+  return src;
+}
+
+std::string borrowing_refused(const DemResult& dem, const StateSource& source) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::equivalent(dem.run_file, source.dem.run_file, ec)) return "the source itself";
+  if (dem.c.radius != source.dem.c.radius || dem.c.fill != source.dem.c.fill) {
+    char b[160];
+    std::snprintf(b, sizeof b, "another bed than the source's (R = %.3g m, fill %.2f against %.3g m, %.2f)",
+                  dem.c.radius, dem.c.fill, source.dem.c.radius, source.dem.c.fill);
+    return b;
+  }
+  return "";
+}
+
+WindowPrediction predict_borrowed(const DemResult& dem, const StateSource& source, const AgreementSettings& s) {
+  WindowPrediction w = predict_window(dem, "drift_early", s);
+  w.label = "early + state of " + std::filesystem::path(source.dem.run_file).stem().string();
+  w.spread = {};
+  w.spread_error = "no resampling for drift by state";
+  if (!w.ok) return w;
+  w.ok = false;
+  try {
+    const double fill = s.achieved_fill ? dem.fill_achieved : dem.c.fill;
+    const reduced::Bed bed = reduced::make_bed(dem.c.radius, fill);
+    const reduced::DriftTable table = reduced::read_drift_table(dem.run_file, "drift_early");
+    for (const auto& bin : source.table.bins) reduced::check_fits(bin, bed);
+    const reduced::Transport tr = reduced::with_state_departures(
+        reduced::transport_from_passes(reduced::interpolated_passes(table)), source.table);
+    reduced::PredictionSettings ps;
+    ps.cells = s.cells;
+    ps.rel_tol = s.rel_tol;
+    ps.abs_tol = s.abs_tol;
+    w.prediction = reduced::predict(bed, tr, dem.large_share(), ps);
+    w.ok = true;
   } catch (const std::exception& e) {
     w.error = std::string("reduced prediction failed: ") + e.what();
   }

@@ -20,6 +20,15 @@ tumbler_cli_test(verify_agreement_runs_of_two_folders ARGS verify agreement
 set_tests_properties(verify_agreement_runs_of_two_folders PROPERTIES FIXTURES_REQUIRED agreement_quick_runs
   PASS_REGULAR_EXPRESSION "\\| run \\| smooth [^\n]*\n\\| run \\| rough 2 mm ")
 
+# A state source lends its departures to the other run of its bed ("borrowed"), not to itself.
+tumbler_cli_test(verify_agreement_borrows_state ARGS verify agreement
+  --runs ${CMAKE_BINARY_DIR}/test-output/agreement-quick/pipeline-smooth ${CMAKE_BINARY_DIR}/test-output/agreement-quick/pipeline-rough
+  --state-source ${CMAKE_BINARY_DIR}/test-output/agreement-quick/pipeline-rough/run.h5
+  --csv ${CMAKE_BINARY_DIR}/test-output/agreement-borrowed.csv --force
+  LABEL verify TIMEOUT 120)
+set_tests_properties(verify_agreement_borrows_state PROPERTIES FIXTURES_REQUIRED agreement_quick_runs
+  PASS_REGULAR_EXPRESSION "\\| early \\+ state of run \\|")
+
 # `tumbler predict --drift RUN.h5` takes the bed from the run file (R = 2 cm here, not the 7 cm
 # default), refuses an option that contradicts it, and takes one with --override, saying so.
 set_tests_properties(pipeline_quick PROPERTIES FIXTURES_SETUP pipeline_run)

@@ -188,3 +188,18 @@ TEST(AgreementCriteria, SkillComparesTheModelWithPersistenceAndALeaveOneOutConst
   EXPECT_EQ(pipeline::skill({runs[0]}, 0).runs, 1u);
   EXPECT_TRUE(std::isnan(pipeline::skill({runs[0]}, 0).model));
 }
+
+TEST(AgreementCriteria, SkillLeavesOutRunsAWindowDoesNotApplyTo) {
+  // The borrowed window applies to runs of the source's bed only: the others, and the source
+  // itself, are left out of its skill (and of its constant baseline), not counted as I = 0.
+  const auto s = pipeline::read_agreement_settings(pipeline::default_agreement_settings_path());
+  std::vector<pipeline::RunRecord> runs = {settled_run(-0.3, 0.02, -0.05, 100, s),
+                                           settled_run(-0.1, -0.02, -0.05, 120, s),
+                                           settled_run(+0.1, 0.02, -0.02, 200, s)};
+  runs[2].windows[0].applies = false;
+  const pipeline::Skill k = pipeline::skill(runs, 0);
+  EXPECT_EQ(k.runs, 2u);
+  EXPECT_NEAR(k.model, 0.02, 1e-15);
+  EXPECT_NEAR(k.constant, (0.2 + 0.2) / 2, 1e-15);  // each against the other alone
+  EXPECT_EQ(pipeline::skill(runs, pipeline::kBorrowedWindow).runs, 0u);  // runs without the window
+}

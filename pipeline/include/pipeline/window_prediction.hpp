@@ -9,6 +9,7 @@
 #include "pipeline/agreement_settings.hpp"
 #include "pipeline/dem_result.hpp"
 #include "reduced/prediction.hpp"
+#include "reduced/state_drift.hpp"
 #include "reduced/uncertainty.hpp"
 
 namespace pipeline {
@@ -29,6 +30,19 @@ struct WindowPrediction {
 
 WindowPrediction predict_window(const DemResult& dem, const std::string& group,
                                 const AgreementSettings& s);
+
+// A finished run whose whole-run /drift_state lends its departures by composition to other runs
+// of the same bed (docs/agreement.md, "Drift by state: the model and its test").
+struct StateSource {
+  DemResult dem;
+  reduced::StateDriftTable table;
+};
+StateSource read_state_source(const std::string& run_file, const AgreementSettings& s);
+// Whether `source` may lend to `dem`: another run, of the same radius and requested fill; else why not.
+std::string borrowing_refused(const DemResult& dem, const StateSource& source);
+// The early window's x-only table of `dem` plus the source's departures (blind: nothing of `dem`
+// after the early window enters). No resampling.
+WindowPrediction predict_borrowed(const DemResult& dem, const StateSource& source, const AgreementSettings& s);
 
 struct Comparison {
   bool available = false;        // DEM settled and a prediction exists
