@@ -28,3 +28,6 @@ endif()
 # scripts/net_drift.py: the net axial drift per pass (the mirror-symmetry check of docs/results.md).
 add_test(NAME net_drift_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/net_drift_test.sh ${CMAKE_SOURCE_DIR}/scripts/net_drift.py)
 set_tests_properties(net_drift_script PROPERTIES LABELS fast TIMEOUT 30)
+# scripts/state_drift.py: whether the drift depends on the composition (docs/reduced-model.md §13).
+add_test(NAME state_drift_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/state_drift_test.sh ${CMAKE_SOURCE_DIR}/scripts/state_drift.py)
+set_tests_properties(state_drift_script PROPERTIES LABELS fast TIMEOUT 30)
