@@ -19,7 +19,7 @@ grep -q "chi^2 = 0.0 for 1 degrees of freedom (0 departures beyond 3 SE): P(no d
 printf '%s\n0.3,-0.01,0,1e-4,5e-9,5e-9,1,1,1,100,100\n0.5,-0.01,0,0,5e-9,5e-9,1,1,1,400,400\n0.7,-0.01,0,9,5e-9,5e-9,1,1,1,100,29\n' "$header" > "$work/apart.csv"
 out=$("$py" "$script" "$work/apart.csv")
 grep -q "chi^2 = 80.0 for 1 degrees of freedom (2 departures beyond 3 SE): P(no dependence gives this or more) = 3.7e-19" <<< "$out" \
-  || fail "two bins 10 SE apart (the third has 29 passes, below 30): $out"
+  || fail "two bins 8 SE apart (the third has 29 passes, below 30): $out"
 grep -q "0.3  +100.0   +80.0 +-   8.9 (100)  0.5    +0.0   -20.0 +-   2.2 (400)$" <<< "$out" || fail "departures: $out"
 printf 'x_m,mean_dx_small_m\n0.1,0\n' > "$work/xonly.csv"
 if "$py" "$script" "$work/xonly.csv" 2> "$work/err"; then fail "an x-only table was taken"; fi
