@@ -42,6 +42,7 @@ struct ModelOptions {
   reduced::StateModelSettings state;  // for a table by state (/drift_state)
   bool pool_states = false;           // a table by state taken as the x-only table of its passes
   std::string state_departures;       // a table by state whose departures the x-only drift borrows
+  bool state_min_passes_given = false;
 };
 
 void add_model_options(CLI::App* cmd, ModelOptions& m) {
@@ -113,10 +114,38 @@ struct DriftInput {
   std::optional<reduced::DriftTable> table;
   std::optional<reduced::StateDriftTable> by_state, departures;
 };
-DriftInput drift_input_for(const ModelOptions& m, const reduced::Bed& bed) {
+std::string shortest(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.12g", v);
+  return b;
+}
+
+// The departures of another run apply to a bed of the same radius and requested fill: checked
+// when both are run files, refused unless --override (as the run file's own bed is).
+void check_departures_bed(const ModelOptions& m, bool override_file) {
+  const auto source = pipeline::read_run_inputs(m.state_departures);
+  const auto target = pipeline::read_run_inputs(m.drift);
+  if (!source || !target || override_file) return;
+  if (std::fabs(source->radius_m - target->radius_m) > 1e-9 * target->radius_m ||
+      std::fabs(source->fill_requested - target->fill_requested) > 1e-9)
+    throw std::invalid_argument("--state-departures = " + m.state_departures + " is another bed: R = " +
+                                shortest(source->radius_m) + " m, fill " + shortest(source->fill_requested) +
+                                " against " + shortest(target->radius_m) + " m, " +
+                                shortest(target->fill_requested) + " of " + m.drift +
+                                " (the same radius and requested fill are needed; --override takes it anyway)");
+}
+
+DriftInput drift_input_for(const ModelOptions& m, const reduced::Bed& bed, bool override_file) {
   DriftInput in;
   if (m.drift.empty()) return in;
-  if (reduced::is_state_drift_table(m.drift, m.drift_group)) {
+  const bool by_state = reduced::is_state_drift_table(m.drift, m.drift_group);
+  if (m.pool_states && !by_state)
+    throw std::invalid_argument("--pool-states needs a table by state; --drift = " + m.drift + " (" + m.drift_group +
+                                ") is an x-only table");
+  if (m.state_min_passes_given && !by_state && m.state_departures.empty())
+    throw std::invalid_argument("--state-min-passes = " + shortest(m.state.min_passes) +
+                                " applies to drift by state only: give a table by state or --state-departures");
+  if (by_state) {
     if (!m.state_departures.empty())
       throw std::invalid_argument("--state-departures = " + m.state_departures + " needs an x-only --drift table; " +
                                   m.drift + " (" + m.drift_group + ") is a table by state already");
@@ -128,6 +157,7 @@ DriftInput drift_input_for(const ModelOptions& m, const reduced::Bed& bed) {
   in.table = reduced::read_drift_table(m.drift, m.drift_group);
   reduced::check_fits(*in.table, bed);
   if (!m.state_departures.empty()) {
+    check_departures_bed(m, override_file);
     in.departures = reduced::read_state_drift_table(m.state_departures, "drift_state");
     for (const auto& bin : in.departures->bins) reduced::check_fits(bin, bed);
   }
@@ -205,11 +235,6 @@ Json prediction_json(const reduced::Prediction& p, const ModelOptions& m, const 
   return j;
 }
 
-std::string shortest(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.12g", v);
-  return b;
-}
 
 void print_summary(std::ostream& out, const reduced::Prediction& p, const ModelOptions& m,
                    const reduced::PredictionSpread* u, const std::string& drift_model) {
@@ -282,7 +307,8 @@ void add_predict_command(CLI::App& root) {
       for (const char* suffix : {"_profiles.png", "_index.png"})
         dem::claim_output({o->plots + suffix, dem::OutputKind::png}, o->force, {m.drift});
     const reduced::Bed bed = reduced::make_bed(m.radius, m.fill);
-    const DriftInput in = drift_input_for(m, bed);
+    o->model.state_min_passes_given = cmd->count("--state-min-passes") > 0;
+    const DriftInput in = drift_input_for(m, bed, o->override_file);
     if ((in.departures || (in.by_state && !m.pool_states)) && o->uncertainty > 0)
       throw std::invalid_argument("--uncertainty = " + std::to_string(o->uncertainty) +
                                   " is not available with drift by state: it resamples x-only tables");

@@ -5,12 +5,12 @@
     state_drift.py RUN_drift_state.csv         (as tumbler run writes it)
     [--min-passes 30]                          (a bin's row counts with this many passes of each species)
 
-For every x row and composition bin (the profile's c_large at the pass's entry) it prints the
-relative drift v = mean_dx_large/T_large - mean_dx_small/T_small in um/s and its departure from the
-pooled drift of all bins at that x, with the departure's standard error (the bin is part of the
-pool: Var = (1 - w_b)^2 s_b^2 + sum over the other bins of w_k^2 s_k^2, per species, w = the bins'
-shares of the passes). Then the test of docs/reduced-model.md section 13, the homogeneity test of
-independent estimates: at every x with k >= 2 measured bins, chi^2_x = sum of (v_b - v_w)^2 / s_b^2
+For every x row and measured composition bin (the profile's c_large at the pass's entry) it
+prints the relative drift v = mean_dx_large/T_large - mean_dx_small/T_small in um/s and its
+departure from the pooled drift of all bins at that x, pooled as the model by state pools them
+(per species sum(n mean_dx) / sum(n T): each bin's mean_dx/T weighted by w = n T / sum(n T)), with
+the departure's standard error (the bin is part of the pool: Var = (1 - w_b)^2 s_b^2 + sum over
+the other bins of w_k^2 s_k^2, per species). Then the homogeneity test of independent estimates (docs/reduced-model.md section 13): at every x with k >= 2 measured bins, chi^2_x = sum of (v_b - v_w)^2 / s_b^2
 with v_w the inverse-variance mean, k - 1 degrees of freedom; summed over x, and the probability
 of a chi^2 that large if the drift did not depend on the composition. A small probability says it
 does.
@@ -78,22 +78,28 @@ def drift_and_variance(r, sp):
 
 
 def departures(rows, min_passes):
-    """Per x: the measured bins' (c_large, v, departure, SE, n_large), and the pooled v."""
+    """Per x with a measured bin: the pooled v (all bins), the measured bins' (c_large, v,
+    departure, SE, n_large) and the homogeneity chi^2 of the measured bins."""
     by_x = collections.defaultdict(list)
     for r in rows:
-        if r["n_small"] >= min_passes and r["n_large"] >= min_passes:
-            by_x[r["x_m"]].append(r)
+        by_x[r["x_m"]].append(r)
     out = {}
-    for x, group in sorted(by_x.items()):
-        pooled, result = 0.0, []
-        share = {sp: [r["n_" + sp] / sum(q["n_" + sp] for q in group) for r in group] for sp in SPECIES}
-        for sp, sign in (("large", 1.0), ("small", -1.0)):
-            pooled += sign * sum(w * drift_and_variance(r, sp)[0] for w, r in zip(share[sp], group))
-        for b, r in enumerate(group):
+    for x, everyone in sorted(by_x.items()):
+        group = [r for r in everyone if r["n_small"] >= min_passes and r["n_large"] >= min_passes]
+        if not group:
+            continue
+        # Pass-time shares of every bin at x, per species: the pool is sum(n mean) / sum(n T).
+        share = {sp: [r["n_" + sp] * r["pass_period_%s_s" % sp] for r in everyone] for sp in SPECIES}
+        share = {sp: [w / sum(ws) for w in ws] for sp, ws in share.items()}
+        pooled = sum(sign * sum(w * drift_and_variance(r, sp)[0] for w, r in zip(share[sp], everyone))
+                     for sp, sign in (("large", 1.0), ("small", -1.0)))
+        result = []
+        for r in group:
+            b = everyone.index(r)
             v = drift_and_variance(r, "large")[0] - drift_and_variance(r, "small")[0]
             var = 0.0
             for sp in SPECIES:
-                for k, q in enumerate(group):
+                for k, q in enumerate(everyone):
                     w = share[sp][k]
                     var += ((1 - w) if k == b else w) ** 2 * drift_and_variance(q, sp)[1]
             result.append((r["c_large"], v, v - pooled, math.sqrt(var), int(r["n_large"])))

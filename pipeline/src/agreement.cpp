@@ -114,7 +114,7 @@ RunRecord evaluate_run(const std::string& file, const AgreementSettings& s, cons
     const std::string refused = borrowing_refused(d, *source);
     w.applies = refused.empty();
     if (w.applies) {
-      w.prediction = predict_borrowed(d, *source, s);
+      w.prediction = predict_borrowed(d, r.windows[0].prediction, *source, s);
       w.comparison = compare(d, w.prediction);
       w.verdict = judge(d, w.comparison, s);
     } else {

@@ -24,6 +24,13 @@ double median(std::vector<double> v) {
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+reduced::PredictionSettings prediction_settings(const AgreementSettings& s) {
+  reduced::PredictionSettings ps;
+  ps.cells = s.cells;
+  ps.rel_tol = s.rel_tol;
+  ps.abs_tol = s.abs_tol;
+  return ps;
+}
 }  // namespace
 
 WindowPrediction predict_window(const DemResult& dem, const std::string& group, const AgreementSettings& s) {
@@ -73,12 +80,11 @@ WindowPrediction predict_window(const DemResult& dem, const std::string& group, 
         by_state ? std::optional(reduced::read_state_drift_hdf5(f, group)) : std::nullopt;
     const reduced::DriftTable table = states ? reduced::pooled(*states) : reduced::read_drift_table(f, group);
     reduced::check_fits(table, bed);
+    if (states)  // a bin's drift beyond the tumbler could average out in the pool
+      for (const auto& bin : states->bins) reduced::check_fits(bin, bed);
     const reduced::Transport tr = states ? reduced::transport_from_state_table(*states)
                                          : reduced::transport_from_passes(reduced::interpolated_passes(table));
-    reduced::PredictionSettings ps;
-    ps.cells = s.cells;
-    ps.rel_tol = s.rel_tol;
-    ps.abs_tol = s.abs_tol;
+    const reduced::PredictionSettings ps = prediction_settings(s);
     w.prediction = reduced::predict(bed, tr, dem.large_share(), ps);
     w.ok = true;
     if (states) {
@@ -117,8 +123,9 @@ std::string borrowing_refused(const DemResult& dem, const StateSource& source) {
   return "";
 }
 
-WindowPrediction predict_borrowed(const DemResult& dem, const StateSource& source, const AgreementSettings& s) {
-  WindowPrediction w = predict_window(dem, "drift_early", s);
+WindowPrediction predict_borrowed(const DemResult& dem, const WindowPrediction& early, const StateSource& source,
+                                  const AgreementSettings& s) {
+  WindowPrediction w = early;
   w.label = "early + state of " + std::filesystem::path(source.dem.run_file).stem().string();
   w.spread = {};
   w.spread_error = "no resampling for drift by state";
@@ -131,11 +138,7 @@ WindowPrediction predict_borrowed(const DemResult& dem, const StateSource& sourc
     for (const auto& bin : source.table.bins) reduced::check_fits(bin, bed);
     const reduced::Transport tr = reduced::with_state_departures(
         reduced::transport_from_passes(reduced::interpolated_passes(table)), source.table);
-    reduced::PredictionSettings ps;
-    ps.cells = s.cells;
-    ps.rel_tol = s.rel_tol;
-    ps.abs_tol = s.abs_tol;
-    w.prediction = reduced::predict(bed, tr, dem.large_share(), ps);
+    w.prediction = reduced::predict(bed, tr, dem.large_share(), prediction_settings(s));
     w.ok = true;
   } catch (const std::exception& e) {
     w.error = std::string("reduced prediction failed: ") + e.what();

@@ -59,11 +59,7 @@ Grid make_grid(const Bed& bed, int cells) {
 double FaceCoefficients::drift_at(std::size_t f, double cbar, double* slope) const {
   *slope = 0.0;
   if (states.empty()) return drift[f];
-  if (states.size() == 1) return drift_by_state[0][f];
-  const StateWeights w = state_weights(states, cbar);
-  const double lo = drift_by_state[w.lo][f], hi = drift_by_state[w.lo + 1][f];
-  *slope = w.slope * (hi - lo);
-  return (1.0 - w.upper) * lo + w.upper * hi;
+  return interpolate_in_state(states, cbar, [&](std::size_t b) { return drift_by_state[b][f]; }, slope);
 }
 
 FaceCoefficients face_coefficients(const Bed& bed, const Transport& t, const Grid& g) {
@@ -163,7 +159,9 @@ FiniteVolumeModel::FiniteVolumeModel(const Bed& bed, const Transport& transport,
   const double n_faces = static_cast<double>(faces_.drift.size());
   for (size_t f = 0; f < faces_.drift.size(); ++f) {
     d_mean += std::max(faces_.d_large[f], faces_.d_small[f]) / n_faces;
-    v_mean += std::fabs(faces_.drift[f]) / n_faces;
+    double v = std::fabs(faces_.drift[f]);  // with states, the fastest node's drift
+    for (const auto& node : faces_.drift_by_state) v = std::max(v, std::fabs(node[f]));
+    v_mean += v / n_faces;
   }
   const double rate = std::max(d_mean, bed.x_end * v_mean);
   time_scale_ = rate > 0.0 ? bed.x_end * bed.x_end / rate : 1.0;

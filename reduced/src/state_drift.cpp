@@ -34,6 +34,13 @@ void check_state(double c, const std::string& where) {
                                 " is out of range: a share of large particles, in [0, 1]");
 }
 
+// A bin's first row: its c_large must exceed the previous bin's.
+void require_next_bin(const std::string& where, double c, double previous) {
+  if (!(c > previous))
+    throw std::invalid_argument(where + ": c_large = " + format_value(c) + " follows " + format_value(previous) +
+                                ": the rows of each bin must come together, bins in increasing c_large");
+}
+
 // The bins' rows are checked one by one; each bin's x must increase, and the bins must cover
 // both halves of the bed (the composition breaks the mirror symmetry a half table assumes).
 void validate(const StateDriftTable& t) {
@@ -45,10 +52,15 @@ void validate(const StateDriftTable& t) {
     if (bin.n_small.empty() || bin.n_large.empty())
       throw std::invalid_argument(bin.origin + ": columns n_small and n_large are required in a table by state "
                                                "(a bin's rows count as measured by their passes)");
-    if (b > 0 && !(t.states[b] > t.states[b - 1]))
-      throw std::invalid_argument(t.origin + ": c_large = " + format_value(t.states[b]) + " follows " +
-                                  format_value(t.states[b - 1]) +
-                                  ": the rows of each bin must come together, bins in increasing c_large");
+    // Pooling needs sample variances: at least 2 passes per species in a row (the DEM writes no fewer).
+    for (std::size_t i = 0; i < bin.x_m.size(); ++i)
+      for (const auto* col : {&bin.n_small, &bin.n_large})
+        if (!((*col)[i] >= 2.0))
+          throw std::invalid_argument(bin.origin + (i < bin.lines.size() ? ":" + std::to_string(bin.lines[i]) : "") +
+                                      ": column " + (col == &bin.n_small ? "n_small" : "n_large") + " row " +
+                                      std::to_string(i + 1) + " = " + format_value((*col)[i]) +
+                                      " is out of range: a table by state needs >= 2 passes per row");
+    if (b > 0) require_next_bin(t.origin, t.states[b], t.states[b - 1]);
     for (std::size_t i = 1; i < bin.x_m.size(); ++i)
       if (!(bin.x_m[i] > bin.x_m[i - 1]))
         throw std::invalid_argument(bin.origin + ": x_m = " + format_value(bin.x_m[i]) + " after " +
@@ -107,10 +119,7 @@ StateDriftTable parse_state_drift_csv(const std::string& text, const std::string
     const double c = std::strtod(f.c_str(), nullptr);
     check_state(c, where);
     if (states.empty() || c != states.back()) {
-      if (!states.empty() && !(c > states.back()))
-        throw std::invalid_argument(where + ": c_large = " + format_value(c) + " follows " +
-                                    format_value(states.back()) +
-                                    ": the rows of each bin must come together, bins in increasing c_large");
+      if (!states.empty()) require_next_bin(where, c, states.back());
       states.push_back(c);
     }
     bin_of[k] = states.size() - 1;
@@ -164,10 +173,7 @@ StateDriftTable read_state_drift_hdf5(const std::string& path, const std::string
   for (std::size_t i = 0; i < c.size(); ++i) {
     check_state(c[i], where + " row " + std::to_string(i + 1));
     if (t.states.empty() || c[i] != t.states.back()) {
-      if (!t.states.empty() && !(c[i] > t.states.back()))
-        throw std::invalid_argument(where + " row " + std::to_string(i + 1) + ": c_large = " + format_value(c[i]) +
-                                    " follows " + format_value(t.states.back()) +
-                                    ": the rows of each bin must come together, bins in increasing c_large");
+      if (!t.states.empty()) require_next_bin(where + " row " + std::to_string(i + 1), c[i], t.states.back());
       t.states.push_back(c[i]);
       t.bins.emplace_back();
       t.bins.back().origin = where + " (c_large = " + format_value(c[i]) + ")";
@@ -254,7 +260,9 @@ Transport transport_from_state_table(const StateDriftTable& t, const StateModelS
 }
 
 Transport with_state_departures(const Transport& base, const StateDriftTable& t, const StateModelSettings& s) {
-  require_non_negative("state-min-passes", s.min_passes, "");
+  if (!(s.min_passes >= 2.0 && s.min_passes <= 1e9))
+    throw std::invalid_argument("state-min-passes = " + format_value(s.min_passes) +
+                                " is out of range: must lie in [2, 1e9]");
   if (base.depends_on_state())
     throw std::invalid_argument(t.origin + ": the transport it would be added to depends on the state already");
   const DriftTable all = pooled(t);

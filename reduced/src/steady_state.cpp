@@ -58,7 +58,13 @@ AnalyticSteadyState::AnalyticSteadyState(const Bed& bed, const Transport& t,
     v_.push_back(effective_drift(bed, t, xc));
     dl_.push_back(t.diffusivity_large(xc));
     ds_.push_back(t.diffusivity_small(xc));
-    if (t.depends_on_state()) v_states_.push_back(effective_drift_by_state(bed, t, xc));
+    if (t.depends_on_state()) {
+      v_states_.push_back(effective_drift_by_state(bed, t, xc));
+      for (double vb : v_states_.back())
+        if (!std::isfinite(vb))
+          throw std::invalid_argument("analytic steady state at x = " + format_value(x) +
+                                      " m needs finite drifts at every state node (got " + format_value(vb) + ")");
+    }
     if (!(dl_.back() > 0.0 && ds_.back() > 0.0) || !std::isfinite(v_.back()))
       throw std::invalid_argument("analytic steady state at x = " + format_value(x) +
                                   " m needs finite v and D_L, D_S > 0 (D_L = " +
@@ -192,10 +198,7 @@ std::vector<double> AnalyticSteadyState::profile_u(double constant) const {
 double AnalyticSteadyState::drift(const std::vector<std::vector<double>>& by_state,
                                   const std::vector<double>& v, std::size_t k, double c) const {
   if (by_state.empty()) return v[k];
-  const auto& nodes = by_state[k];
-  if (nodes.size() == 1) return nodes[0];
-  const StateWeights w = state_weights(transport_.drift_states, c);
-  return (1.0 - w.upper) * nodes[w.lo] + w.upper * nodes[w.lo + 1];
+  return interpolate_in_state(transport_.drift_states, c, [&](std::size_t b) { return by_state[k][b]; });
 }
 
 double AnalyticSteadyState::concentration(double x) const {

@@ -53,7 +53,7 @@ Transport species_swapped(const Transport& t) {
 
 StateWeights state_weights(const std::vector<double>& states, double c) {
   StateWeights w;
-  if (states.size() < 2 || c <= states.front()) return w;  // node 0 alone, held
+  if (states.size() < 2 || !(c > states.front())) return w;  // node 0 alone, held; NaN holds it too
   if (c >= states.back()) {
     w.lo = states.size() - 2;
     w.upper = 1.0;
@@ -68,9 +68,7 @@ StateWeights state_weights(const std::vector<double>& states, double c) {
 
 double drift_at(const Transport& t, double x, double c) {
   if (!t.depends_on_state()) return t.drift(x);
-  const StateWeights w = state_weights(t.drift_states, c);
-  if (t.drift_states.size() == 1) return t.drift_by_state[0](x);
-  return (1.0 - w.upper) * t.drift_by_state[w.lo](x) + w.upper * t.drift_by_state[w.lo + 1](x);
+  return interpolate_in_state(t.drift_states, c, [&](std::size_t b) { return t.drift_by_state[b](x); });
 }
 
 void validate_states(const Transport& t) {

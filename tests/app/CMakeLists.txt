@@ -20,14 +20,13 @@ tumbler_cli_test(verify_agreement_runs_of_two_folders ARGS verify agreement
 set_tests_properties(verify_agreement_runs_of_two_folders PROPERTIES FIXTURES_REQUIRED agreement_quick_runs
   PASS_REGULAR_EXPRESSION "\\| run \\| smooth [^\n]*\n\\| run \\| rough 2 mm ")
 
-# A state source lends its departures to the other run of its bed ("borrowed"), not to itself.
-tumbler_cli_test(verify_agreement_borrows_state ARGS verify agreement
-  --runs ${CMAKE_BINARY_DIR}/test-output/agreement-quick/pipeline-smooth ${CMAKE_BINARY_DIR}/test-output/agreement-quick/pipeline-rough
-  --state-source ${CMAKE_BINARY_DIR}/test-output/agreement-quick/pipeline-rough/run.h5
-  --csv ${CMAKE_BINARY_DIR}/test-output/agreement-borrowed.csv --force
-  LABEL verify TIMEOUT 120)
-set_tests_properties(verify_agreement_borrows_state PROPERTIES FIXTURES_REQUIRED agreement_quick_runs
-  PASS_REGULAR_EXPRESSION "\\| early \\+ state of run \\|")
+# A state source lends its departures to the other run of its bed ("borrowed"), not to itself:
+# the CSV has one borrowed row, the smooth run's, with a prediction.
+set(_borrowed_csv ${CMAKE_BINARY_DIR}/test-output/agreement-borrowed.csv)
+add_test(NAME verify_agreement_borrows_state COMMAND bash -c
+  "\"$0\" verify agreement --runs \"$1/pipeline-smooth\" \"$1/pipeline-rough\" --state-source \"$1/pipeline-rough/run.h5\" --csv \"$2\" --force > /dev/null && test \"$(grep -c ',borrowed,' \"$2\")\" = 1 && grep ',borrowed,' \"$2\" | grep -Eq '^run,0.02,smooth,.*,borrowed,(true|false),(SLS|LSL|none),'"
+  $<TARGET_FILE:tumbler> ${CMAKE_BINARY_DIR}/test-output/agreement-quick ${_borrowed_csv})
+set_tests_properties(verify_agreement_borrows_state PROPERTIES LABELS verify TIMEOUT 120 FIXTURES_REQUIRED agreement_quick_runs)
 
 # `tumbler predict --drift RUN.h5` takes the bed from the run file (R = 2 cm here, not the 7 cm
 # default), refuses an option that contradicts it, and takes one with --override, saying so.
@@ -41,6 +40,9 @@ tumbler_cli_test(predict_by_state_from_a_run_file ARGS predict --drift ${_pipeli
   LABEL verify TIMEOUT 60)
 set_tests_properties(predict_by_state_from_a_run_file PROPERTIES FIXTURES_REQUIRED pipeline_run
   PASS_REGULAR_EXPRESSION "pattern +SLS.*drift +by state, nodes c_large = [^\n]*kept [1-5] with rows of >= 30 passes")
+add_test(NAME predict_state_departures_of_another_bed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/state_departures_bed_test.sh
+  $<TARGET_FILE:tumbler> ${_pipeline_run})
+set_tests_properties(predict_state_departures_of_another_bed PROPERTIES LABELS verify TIMEOUT 60 FIXTURES_REQUIRED pipeline_run)
 tumbler_cli_test(predict_refuses_a_radius_the_run_file_contradicts ARGS predict --drift ${_pipeline_run} --radius 0.07
   LABEL verify TIMEOUT 60)
 set_tests_properties(predict_refuses_a_radius_the_run_file_contradicts PROPERTIES FIXTURES_REQUIRED pipeline_run

@@ -7,6 +7,7 @@ tumbler_gtest(reduced_transient_property_test SOURCES transient_property_test.cp
   LABEL fast TIMEOUT 300)
 tumbler_gtest(reduced_closure_pattern_test SOURCES closure_pattern_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
 tumbler_gtest(reduced_state_drift_test SOURCES state_drift_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
+target_compile_definitions(reduced_state_drift_test PRIVATE TUMBLER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 tumbler_gtest(reduced_uncertainty_test SOURCES uncertainty_test.cpp LIBS reduced LABEL fast TIMEOUT 120)
 
 if(TARGET tumbler)
@@ -73,8 +74,15 @@ if(TARGET tumbler)
   add_test(NAME reduced_predict_by_state_pooled COMMAND tumbler predict --drift ${state_table} --radius 0.07 --fill 0.3 --pool-states --json)
   set_tests_properties(reduced_predict_by_state_pooled PROPERTIES LABELS fast TIMEOUT 60
     PASS_REGULAR_EXPRESSION "\"drift_model\": \"x only \\(the table by state's bins pooled\\)\"")
-  reduced_refuses(reduced_predict_by_state_no_uncertainty "--uncertainty = 8 is not available for a table by state"
+  reduced_refuses(reduced_predict_by_state_no_uncertainty "--uncertainty = 8 is not available with drift by state"
     predict --drift ${state_table} --radius 0.07 --fill 0.3 --uncertainty 8)
   reduced_refuses(reduced_predict_by_state_min_passes "no composition bin has a row with state-min-passes = 1000000 passes"
     predict --drift ${state_table} --radius 0.07 --fill 0.3 --state-min-passes 1e6)
+  # Options of drift by state on an x-only table, and a table by state that does not fit the bed.
+  reduced_refuses(reduced_predict_pool_states_needs_states "--pool-states needs a table by state"
+    predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/closure_f30.csv --fill 0.3 --pool-states)
+  reduced_refuses(reduced_predict_min_passes_needs_states "--state-min-passes = 50 applies to drift by state only"
+    predict --drift ${PROJECT_SOURCE_DIR}/cases/reduced/closure_f30.csv --fill 0.3 --state-min-passes 50)
+  reduced_refuses(reduced_predict_by_state_beyond_the_radius "c_large = 0.1\\):2: column x_m row 1 = -0.0595 m is out of range: .x_m. must be <= the radius = 0.035 m"
+    predict --drift ${state_table} --radius 0.035 --fill 0.3)
 endif()

@@ -185,6 +185,13 @@ TEST(StateDrift, SteadyStateMatchesItsClosedForm) {
 }
 
 TEST(StateDrift, ReadsTheRunsCsvAndRefusesBadRows) {
+  // A table tumbler run wrote (the R = 7 cm ring-wall run at t = 13.65 s): 33 rows in 4 bins.
+  const StateDriftTable run = read_state_drift_csv(std::string(TUMBLER_SOURCE_DIR) + "/cases/reduced/paper_rings_state_t13.csv");
+  ASSERT_EQ(run.states, (std::vector<double>{0.1, 0.3, 0.5, 0.7}));
+  EXPECT_EQ(run.bins[0].x_m.size() + run.bins[1].x_m.size() + run.bins[2].x_m.size() + run.bins[3].x_m.size(), 33u);
+  EXPECT_EQ(run.bins[0].mean_dx_small_m[0], 0.001028039896);
+  EXPECT_EQ(run.bins[3].lines.back(), 34);
+  // The layout round trip, then refusals.
   const Bed bed = make_bed(0.07, 0.3);
   const StateDriftTable t = copies_in_every_bin(closure_table(bed, 9, 0.9, 500.0));
   const StateDriftTable back = parse_state_drift_csv(csv_of(t), "t.csv");
@@ -210,6 +217,8 @@ TEST(StateDrift, ReadsTheRunsCsvAndRefusesBadRows) {
   refuses(std::string(kHeader) + row_a + "0.3,0.01,1e-4,2e-4,-1e-5,1e-5,1.5,1.5,1.5,100,100\n",
           "t.csv (c_large = 0.3):3: column var_dx_small_m2 row 2 = -1e-05 is out of range");
   refuses(std::string(kHeader) + row_b, "must cover both halves of the bed");
+  refuses(std::string(kHeader) + row_a + "0.3,0.01,1e-4,2e-4,1e-5,1e-5,1.5,1.5,1.5,100,1\n",
+          "t.csv (c_large = 0.3):3: column n_large row 2 = 1 is out of range: a table by state needs >= 2 passes per row");
   refuses(std::string("x_m,c_large\n"), "the first column of a table by state must be c_large");
 }
 
@@ -275,4 +284,20 @@ TEST(StateDrift, BorrowedDeparturesAreTheSourcesOwn) {
     }
   EXPECT_EQ(borrowed.diffusivity_large(0.01), 1e-6);
   EXPECT_THROW(with_state_departures(borrowed, t), std::invalid_argument);  // already by state
+}
+
+TEST(StateDrift, InterpolationHoldsTheEndsAndANanShare) {
+  const std::vector<double> nodes = {0.2, 0.6};
+  auto value = [](std::size_t b) { return b == 0 ? 1.0 : 3.0; };
+  double slope = -1;
+  EXPECT_NEAR(interpolate_in_state(nodes, 0.4, value, &slope), 2.0, 1e-15);
+  EXPECT_NEAR(slope, 5.0, 1e-14);
+  EXPECT_EQ(interpolate_in_state(nodes, 0.1, value, &slope), 1.0);
+  EXPECT_EQ(slope, 0.0);
+  EXPECT_EQ(interpolate_in_state(nodes, 0.9, value, &slope), 3.0);
+  EXPECT_EQ(slope, 0.0);
+  // A NaN share (a solver's trial state) must not read past the nodes: node 0 is held.
+  const StateWeights w = state_weights(nodes, std::nan(""));
+  EXPECT_EQ(w.lo, 0u);
+  EXPECT_EQ(w.upper, 0.0);
 }

@@ -77,7 +77,7 @@ void write_state_drift(RunFile& file, const PassTracker& tracker, const std::str
   cols["c_large"] = st.c_large;
   file.write_table("drift_state", cols, {{"passes", static_cast<std::int64_t>(recorded ? tracker.state_passes() : 0)}});
   if (!recorded) file.set_attribute("drift_state", std::string("not recorded: resumed from a checkpoint that predates it"));
-  else if (!st.c_large.empty()) write_state_csv(base + "_drift_state.csv", st);
+  write_state_drift_csv(tracker, base);
 }
 
 void write_state_drift_csv(const PassTracker& tracker, const std::string& base) {

@@ -41,8 +41,9 @@ StateSource read_state_source(const std::string& run_file, const AgreementSettin
 // Whether `source` may lend to `dem`: another run, of the same radius and requested fill; else why not.
 std::string borrowing_refused(const DemResult& dem, const StateSource& source);
 // The early window's x-only table of `dem` plus the source's departures (blind: nothing of `dem`
-// after the early window enters). No resampling.
-WindowPrediction predict_borrowed(const DemResult& dem, const StateSource& source, const AgreementSettings& s);
+// after the early window enters), from that window's prediction `early`. No resampling.
+WindowPrediction predict_borrowed(const DemResult& dem, const WindowPrediction& early, const StateSource& source,
+                                  const AgreementSettings& s);
 
 struct Comparison {
   bool available = false;        // DEM settled and a prediction exists

@@ -43,7 +43,19 @@ struct StateWeights {
 };
 StateWeights state_weights(const std::vector<double>& states, double c);
 
-// v(x, c): drift(x) without states, else the interpolation above.
+// The one interpolation in c of values given per node (value(b) for node b), and its slope
+// d/dc (may be null): every user of drift by state goes through it.
+template <class Value>
+double interpolate_in_state(const std::vector<double>& states, double c, Value value, double* slope = nullptr) {
+  if (slope) *slope = 0.0;
+  if (states.size() == 1) return value(std::size_t{0});
+  const StateWeights w = state_weights(states, c);
+  const double lo = value(w.lo), hi = value(w.lo + 1);
+  if (slope) *slope = w.slope * (hi - lo);
+  return (1.0 - w.upper) * lo + w.upper * hi;
+}
+
+// v(x, c): drift(x) without states, else the interpolation above (t passed validate_states).
 double drift_at(const Transport& t, double x, double c);
 
 // u_s = μ_s/T_s, D_s = σ_s²/(2T_s); kramers_moyal = true.
