@@ -28,6 +28,10 @@ for csv in "$dir"/*_drift_early.csv; do
   [[ -f $csv ]] || continue
   run=$(basename "$csv" _drift_early.csv)
   log=$dir/$run.log
+  # The record names runs of out/study and out/paper-study by their name alone (as it always
+  # has); a run of another folder (a repeat with another wall lattice, say) by folder/name.
+  label=$run
+  case $(basename "$dir") in study | paper-study) ;; *) label=$(basename "$dir")/$run ;; esac
   # The achieved fill from the run file (a killed run may not have flushed its log).
   # The run holds its file open: read it without HDF5's file lock (the attribute was written at
   # the start and never changes).
@@ -37,10 +41,11 @@ for csv in "$dir"/*_drift_early.csv; do
     sed -n 's/^ *(0): *\([0-9.]*\).*/\1/p' || true)
   # Recorded already: the same run with the same settled bed. A run started again from scratch
   # whose bed settled differently (another order of sums) is another realization: a new row.
-  awk -F' [|] ' -v r="| $run" -v f="$fill" '$1 == r && $5 == f { found = 1 } END { exit !found }' "$record" &&
+  awk -F' [|] ' -v r="| $label" -v f="$fill" '$1 == r && $5 == f { found = 1 } END { exit !found }' "$record" &&
     continue
   t=$(sed -n 's/.*at t = \([0-9.]*\) s; resume with --resume/\1/p' "$log" | tail -1)
-  case_file=$(ls cases/*/"$run".toml 2>/dev/null | head -1)
+  case_file=$dir/cases/$run.toml   # a sweep folder's own case (tumbler sweep expand)
+  [[ -f $case_file ]] || case_file=$(ls cases/*/"$run".toml 2>/dev/null | head -1)
   radius=$(sed -n 's/^radius_m = \([0-9.]*\).*/\1/p' "$case_file")
   [[ -n $fill && -n $t && -n $radius ]] || { echo "skip $run: no fill/time/radius yet"; continue; }
   # The early window is closed once the run is well past its end (6 s + a few pass periods).
@@ -52,6 +57,6 @@ for csv in "$dir"/*_drift_early.csv; do
   pattern=$(sed -n 's/.*"pattern": *"\([^"]*\)".*/\1/p' <<<"$json")
   iinf=$(sed -n 's/.*"I_inf": *\([-0-9.eE+]*\).*/\1/p' <<<"$json")
   thalf=$(sed -n 's/.*"t_half_s": *\([-0-9.eE+]*\|null\).*/\1/p' <<<"$json")
-  echo "| $run | $(date -u +%FT%TZ) | $t | $radius | $fill | $passes | $pattern | $iinf | $thalf | $(git rev-parse --short HEAD) |" >> "$record"
-  echo "recorded $run: $pattern I_inf = $iinf"
+  echo "| $label | $(date -u +%FT%TZ) | $t | $radius | $fill | $passes | $pattern | $iinf | $thalf | $(git rev-parse --short HEAD) |" >> "$record"
+  echo "recorded $label: $pattern I_inf = $iinf"
 done
