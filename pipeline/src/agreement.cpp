@@ -69,7 +69,9 @@ void check_pipeline(verify::Report& rep, const PipelineResult& r) {
 namespace {
 
 std::string wall_name(const DemResult& d) {
-  return d.c.wall == dem::WallKind::rough ? "rough " + formatted("%.3g", d.c.wall_particle_diameter * 1e3) + " mm" : "smooth";
+  return d.c.wall == dem::WallKind::rough
+             ? "rough " + formatted("%.3g", d.c.wall_particle_diameter * 1e3) + " mm (" + d.wall_lattice + ")"
+             : "smooth";
 }
 
 // Mean of the finite samples of I over [end - span, end] (the last finite one at or before `end`
@@ -252,7 +254,7 @@ std::string agreement_table(const std::vector<RunRecord>& runs, const std::vecto
 
 std::string agreement_csv(const std::vector<RunRecord>& runs) {
   std::ostringstream o;
-  o << "run,radius_m,wall,wall_d_mm,fill,fill_achieved,seed,settled,dem_pattern,dem_I_inf,dem_I_err,dem_t_settle_s,"
+  o << "run,radius_m,wall,wall_d_mm,wall_lattice,fill,fill_achieved,seed,settled,dem_pattern,dem_I_inf,dem_I_err,dem_t_settle_s,"
        "window,blind,pred_pattern,pred_I_inf,pred_I_err,dI,dI_tolerance,t_half_ratio,pattern_agrees,dI_agrees,"
        "ratio_agrees,agrees,window_end_s,dem_I_at_window_end,time_share\n";
   auto g = [](double v) { return std::isfinite(v) ? formatted("%.6g", v) : std::string(); };
@@ -266,7 +268,8 @@ std::string agreement_csv(const std::vector<RunRecord>& runs) {
       if (!x.applies) continue;
       const WindowPrediction& p = x.prediction;
       o << fs::path(r.file).stem().string() << ',' << g(d.c.radius) << ',' << (d.c.wall == dem::WallKind::rough ? "rough" : "smooth")
-        << ',' << (d.c.wall == dem::WallKind::rough ? g(d.c.wall_particle_diameter * 1e3) : std::string()) << ',' << g(d.c.fill)
+        << ',' << (d.c.wall == dem::WallKind::rough ? g(d.c.wall_particle_diameter * 1e3) : std::string()) << ','
+        << d.wall_lattice << ',' << g(d.c.fill)
         << ',' << g(d.fill_achieved) << ',' << d.c.seed << ',' << b(settled) << ',' << d.pattern << ','
         << g(d.settled.i_inf) << ',' << g(d.settled.i_inf_error) << ',' << (settled ? g(d.t.back()) : std::string()) << ','
         << names[w] << ',' << b(x.blind) << ',' << (p.ok ? reduced::to_string(p.prediction.pattern) : std::string()) << ','

@@ -36,7 +36,9 @@ DemResult read_dem_result(const std::string& run_file, const AgreementSettings& 
   r.run_file = run_file;
   if (!dem::has_attribute(run_file, "complete") || dem::read_attribute_int(run_file, "complete") != 1)
     throw std::runtime_error(run_file + ": the run is not complete (complete != 1)");
-  r.c = dem::parse_case(dem::read_attribute_string(run_file, "case_toml"), run_file + ":case_toml");
+  const std::string case_toml = dem::read_attribute_string(run_file, "case_toml");
+  r.c = dem::parse_case(case_toml, run_file + ":case_toml");
+  r.wall_lattice = wall_lattice_of(case_toml, r.c);
   r.fill_achieved = dem::read_attribute_double(run_file, "achieved_fill");
   r.t = dem::read_series(run_file, "time");
   r.index = dem::read_series(run_file, "segregation_index");
@@ -62,6 +64,12 @@ DemResult read_dem_result(const std::string& run_file, const AgreementSettings& 
   r.trend_per_100s = n > 2 ? 100.0 * (n * sti - st * si) / (n * stt - st * st) : NAN;
   r.t_half = r.settled.settled ? dem_half_time(r.t, r.index, r.settled.i_inf, s.t_half_smoothing_s) : NAN;
   return r;
+}
+
+std::string wall_lattice_of(const std::string& case_toml, const dem::Case& c) {
+  if (c.wall != dem::WallKind::rough) return "";
+  if (case_toml.find("wall_lattice") == std::string::npos) return "fibonacci";
+  return c.wall_lattice == dem::RoughLattice::fibonacci ? "fibonacci" : "rings";
 }
 
 }  // namespace pipeline

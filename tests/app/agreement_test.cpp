@@ -203,3 +203,18 @@ TEST(AgreementCriteria, SkillLeavesOutRunsAWindowDoesNotApplyTo) {
   EXPECT_NEAR(k.constant, (0.2 + 0.2) / 2, 1e-15);  // each against the other alone
   EXPECT_EQ(pipeline::skill(runs, pipeline::kBorrowedWindow).runs, 0u);  // runs without the window
 }
+
+TEST(AgreementCriteria, TheWallLatticeOfOldRunFilesIsFibonacci) {
+  // The key came with the ring lattice: a rough case without it is a Fibonacci-wall run, although
+  // parsing it now gives the default, rings.
+  dem::Case rough;
+  rough.wall = dem::WallKind::rough;
+  rough.wall_lattice = dem::RoughLattice::rings;
+  EXPECT_EQ(pipeline::wall_lattice_of("[tumbler]\nwall = \"rough\"\n", rough), "fibonacci");
+  EXPECT_EQ(pipeline::wall_lattice_of("[tumbler]\nwall = \"rough\"\nwall_lattice = \"rings\"\n", rough), "rings");
+  rough.wall_lattice = dem::RoughLattice::fibonacci;
+  EXPECT_EQ(pipeline::wall_lattice_of("[tumbler]\nwall_lattice = \"fibonacci\"\n", rough), "fibonacci");
+  dem::Case smooth;
+  smooth.wall = dem::WallKind::smooth;
+  EXPECT_EQ(pipeline::wall_lattice_of("[tumbler]\nwall = \"smooth\"\n", smooth), "");
+}

@@ -21,8 +21,15 @@ struct DemResult {
   std::string pattern;          // "SLS", "LSL", "none", or "not settled"
   double trend_per_100s = 0;    // least-squares slope of I over the settled window [1/(100 s)]
   double t_half = 0;            // NaN unless settled and I_inf != 0
+  std::string wall_lattice;     // "rings", "fibonacci" or "" (smooth): wall_lattice_of
   double large_share() const { return c.large.volume_share; }
 };
+
+// The rough wall's lattice a run used: the case's key, or "fibonacci" for a run file whose case
+// predates the key (tumbler.wall_lattice came with the ring lattice; every rough wall before it
+// was the Fibonacci one, while the parser's default for a missing key is now rings); "" for a
+// smooth wall.
+std::string wall_lattice_of(const std::string& case_toml, const dem::Case& c);
 
 // Reads a complete run file (throws naming the file if it is partial or lacks the series).
 DemResult read_dem_result(const std::string& run_file, const AgreementSettings& s);
