@@ -150,7 +150,7 @@ DriftInput drift_input_for(const ModelOptions& m, const reduced::Bed& bed, bool 
       throw std::invalid_argument("--state-departures = " + m.state_departures + " needs an x-only --drift table; " +
                                   m.drift + " (" + m.drift_group + ") is a table by state already");
     in.by_state = reduced::read_state_drift_table(m.drift, m.drift_group);
-    for (const auto& bin : in.by_state->bins) reduced::check_fits(bin, bed);
+    reduced::check_fits(*in.by_state, bed);
     in.table = reduced::pooled(*in.by_state);
     return in;
   }
@@ -159,7 +159,7 @@ DriftInput drift_input_for(const ModelOptions& m, const reduced::Bed& bed, bool 
   if (!m.state_departures.empty()) {
     check_departures_bed(m, override_file);
     in.departures = reduced::read_state_drift_table(m.state_departures, "drift_state");
-    for (const auto& bin : in.departures->bins) reduced::check_fits(bin, bed);
+    reduced::check_fits(*in.departures, bed);
   }
   return in;
 }

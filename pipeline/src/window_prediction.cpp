@@ -24,6 +24,11 @@ double median(std::vector<double> v) {
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+// The bed a prediction uses: the run's radius and its achieved or requested fill ([reduced] fill).
+reduced::Bed bed_of(const DemResult& dem, const AgreementSettings& s) {
+  return reduced::make_bed(dem.c.radius, s.achieved_fill ? dem.fill_achieved : dem.c.fill);
+}
+
 reduced::PredictionSettings prediction_settings(const AgreementSettings& s) {
   reduced::PredictionSettings ps;
   ps.cells = s.cells;
@@ -72,16 +77,14 @@ WindowPrediction predict_window(const DemResult& dem, const std::string& group, 
   w.se_small_median = median(w.se_small);
   w.se_large_median = median(w.se_large);
   try {
-    const double fill = s.achieved_fill ? dem.fill_achieved : dem.c.fill;
-    const reduced::Bed bed = reduced::make_bed(dem.c.radius, fill);
+    const reduced::Bed bed = bed_of(dem, s);
     // By state: the model of docs/reduced-model.md §13 with its default rows; the pooled table
     // stands for the x-only checks. The resampling is for x-only tables.
     const std::optional<reduced::StateDriftTable> states =
         by_state ? std::optional(reduced::read_state_drift_hdf5(f, group)) : std::nullopt;
     const reduced::DriftTable table = states ? reduced::pooled(*states) : reduced::read_drift_table(f, group);
     reduced::check_fits(table, bed);
-    if (states)  // a bin's drift beyond the tumbler could average out in the pool
-      for (const auto& bin : states->bins) reduced::check_fits(bin, bed);
+    if (states) reduced::check_fits(*states, bed);
     const reduced::Transport tr = states ? reduced::transport_from_state_table(*states)
                                          : reduced::transport_from_passes(reduced::interpolated_passes(table));
     const reduced::PredictionSettings ps = prediction_settings(s);
@@ -132,10 +135,9 @@ WindowPrediction predict_borrowed(const DemResult& dem, const WindowPrediction& 
   if (!w.ok) return w;
   w.ok = false;
   try {
-    const double fill = s.achieved_fill ? dem.fill_achieved : dem.c.fill;
-    const reduced::Bed bed = reduced::make_bed(dem.c.radius, fill);
+    const reduced::Bed bed = bed_of(dem, s);
     const reduced::DriftTable table = reduced::read_drift_table(dem.run_file, "drift_early");
-    for (const auto& bin : source.table.bins) reduced::check_fits(bin, bed);
+    reduced::check_fits(source.table, bed);
     const reduced::Transport tr = reduced::with_state_departures(
         reduced::transport_from_passes(reduced::interpolated_passes(table)), source.table);
     w.prediction = reduced::predict(bed, tr, dem.large_share(), prediction_settings(s));

@@ -231,11 +231,15 @@ DriftTable parse_columns(const std::string& csv_text, const std::string& path) {
 }
 }  // namespace
 
-DriftTable read_drift_table(const std::string& path, const std::string& group) {
+bool is_hdf5_path(const std::string& path) {
   auto ends_with = [&](const std::string& s) {
     return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
   };
-  return ends_with(".h5") || ends_with(".hdf5") ? read_drift_hdf5(path, group) : read_drift_csv(path);
+  return ends_with(".h5") || ends_with(".hdf5");
+}
+
+DriftTable read_drift_table(const std::string& path, const std::string& group) {
+  return is_hdf5_path(path) ? read_drift_hdf5(path, group) : read_drift_csv(path);
 }
 
 void write_drift_csv(const DriftTable& t, const std::string& path) {

@@ -19,16 +19,17 @@ std::vector<double> column(const h5::Handle& group, const std::string& name, con
   }
 }
 
-void check_group_name(const std::string& g) {
+}  // namespace
+
+void check_drift_group_name(const std::string& g) {
   if (g.empty() || g.find('/') != std::string::npos)
     throw std::invalid_argument("drift group = '" + g +
                                 "' is not allowed: one plain HDF5 group name such as drift, "
                                 "drift_early or drift_late");
 }
-}  // namespace
 
 DriftTable read_drift_hdf5(const std::string& path, const std::string& name) {
-  check_group_name(name);
+  check_drift_group_name(name);
   const h5::Handle file = h5::open_file(path, false);
   if (!h5::exists(file.get(), name))
     throw std::invalid_argument(path + ": group /" + name + " is missing");
@@ -58,7 +59,7 @@ DriftTable read_drift_hdf5(const std::string& path, const std::string& name) {
 }
 
 void write_drift_hdf5(const DriftTable& t, const std::string& path, const std::string& name) {
-  check_group_name(name);
+  check_drift_group_name(name);
   validate(t);
   const std::string tmp = path + ".partial";
   {

@@ -82,13 +82,6 @@ bool measured(const DriftTable& t, std::size_t i, const StateModelSettings& s) {
 }
 
 // Row of `bin` at x (rows share the DEM's bin centres exactly), or -1.
-bool is_hdf5_name(const std::string& path) {
-  auto ends_with = [&](const std::string& s) {
-    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
-  };
-  return ends_with(".h5") || ends_with(".hdf5");
-}
-
 long row_at(const DriftTable& bin, double x) {
   const auto it = std::lower_bound(bin.x_m.begin(), bin.x_m.end(), x);
   return it != bin.x_m.end() && *it == x ? it - bin.x_m.begin() : -1;
@@ -145,8 +138,7 @@ StateDriftTable read_state_drift_csv(const std::string& path) {
 }
 
 StateDriftTable read_state_drift_hdf5(const std::string& path, const std::string& name) {
-  if (name.empty() || name.find('/') != std::string::npos)
-    throw std::invalid_argument("drift group = '" + name + "' is not allowed: one plain HDF5 group name");
+  check_drift_group_name(name);
   const h5::Handle file = h5::open_file(path, false);
   const std::string where = path + ":/" + name;
   if (!h5::exists(file.get(), name)) throw std::invalid_argument(path + ": group /" + name + " is missing");
@@ -193,12 +185,16 @@ StateDriftTable read_state_drift_hdf5(const std::string& path, const std::string
   return t;
 }
 
+void check_fits(const StateDriftTable& table, const Bed& bed) {
+  for (const DriftTable& bin : table.bins) check_fits(bin, bed);
+}
+
 StateDriftTable read_state_drift_table(const std::string& path, const std::string& group) {
-  return is_hdf5_name(path) ? read_state_drift_hdf5(path, group) : read_state_drift_csv(path);
+  return is_hdf5_path(path) ? read_state_drift_hdf5(path, group) : read_state_drift_csv(path);
 }
 
 bool is_state_drift_table(const std::string& path, const std::string& group) {
-  if (is_hdf5_name(path)) {
+  if (is_hdf5_path(path)) {
     const h5::Handle file = h5::open_file(path, false);
     if (!h5::exists(file.get(), group)) return false;
     const h5::Handle g = h5::open_group(file.get(), group);

@@ -52,6 +52,10 @@ std::string read_table_text(const std::string& path);
 // HDF5: 1-D double datasets in one group, /drift by default; the DEM's run file also holds the
 // drift windows /drift_early and /drift_late (docs/tumbler-scene.md). `group` is one plain name.
 DriftTable read_drift_hdf5(const std::string& path, const std::string& group = "drift");
+// Whether a path names an HDF5 file (.h5 or .hdf5): the readers' dispatch.
+bool is_hdf5_path(const std::string& path);
+// Refuses a group that is not one plain name (empty, or with a '/').
+void check_drift_group_name(const std::string& group);
 // Dispatches on the extension (.h5/.hdf5 → HDF5 group `group`, anything else → CSV).
 DriftTable read_drift_table(const std::string& path, const std::string& group = "drift");
 

@@ -27,6 +27,9 @@ StateDriftTable parse_state_drift_csv(const std::string& csv_text, const std::st
 StateDriftTable read_state_drift_hdf5(const std::string& path, const std::string& group = "drift_state");
 // Dispatches on the extension as read_drift_table does.
 StateDriftTable read_state_drift_table(const std::string& path, const std::string& group = "drift_state");
+// check_fits (reduced/drift_table.hpp) on every bin: a bin's drift beyond the tumbler must not
+// average out in the pool.
+void check_fits(const StateDriftTable& table, const Bed& bed);
 // True when `path` holds a table by state: an HDF5 group with c_large, or a CSV header starting so.
 bool is_state_drift_table(const std::string& path, const std::string& group);
 
